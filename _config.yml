@@ -1,0 +1,40 @@
+# Jupyter Book 1 (Sphinx) configuration: the repository root is the book root.
+title: The Libertad 2 thermal book
+author: The Libertad 2 thermal book authors
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+
+execute:
+  execute_notebooks: cache
+  timeout: 600
+  allow_errors: false
+  exclude_patterns: []
+
+exclude_patterns: [_build, .venv, "**.ipynb_checkpoints", README.md, benchmarks, tests, lib]
+
+bibtex_bibfiles:
+  - book/references.bib
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+    - substitution
+
+sphinx:
+  extra_extensions:
+    - sphinx_exercise
+  config:
+    bibtex_reference_style: author_year
+    numfig: true
+    math_numfig: true
+    math_eqref_format: "Eq. {number}"
+    nb_merge_streams: true
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  home_page_in_navbar: true

@@ -1,0 +1,103 @@
+"""Heat loads on each face over an orbit: direct solar (Eqs 5, 6), albedo (Eq 21) and
+Earth infrared (Eq 12), summed into Q_tot (Eq 3).
+
+>>> import numpy as np
+>>> import cubesat_thermal as ct
+>>> loads = ct.heat_loads(ct.libertad2(), 7110e3, beta=0.0, true_anomaly=np.radians([0.0]))
+>>> np.round(loads.earth_ir[0], 4)        # Table 2, Eq 12 column
+array([0.0243, 0.2571, 0.8119, 0.    , 0.8119, 0.0243])
+
+The orbit enters only through its radius R and its β angle: for velocity-nadir
+attitude, any circular orbit is thermally equivalent to a polar one with the same β
+(the paper's argument), so the loads are functions of the true anomaly ν, measured from
+the orbit point nearest the Sun.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import constants as k
+from .orbit import LOCAL_FROM_BODY, check_beta, check_radius, in_eclipse, sun_direction_local
+from .spacecraft import Spacecraft
+from .viewfactors import albedo_view_factor, earth_ir_view_factor
+from ._validation import angles_1d, in_range
+
+
+@dataclass(frozen=True)
+class HeatLoads:
+    """Absorbed heat per face, W, each of shape (len(true_anomaly), 6) in face order."""
+
+    true_anomaly: np.ndarray
+    solar: np.ndarray
+    albedo: np.ndarray
+    earth_ir: np.ndarray
+
+    @property
+    def per_face(self):
+        """Q_S,i + Q_alb,i + Q_E,i, W, shape (n, 6)."""
+        return self.solar + self.albedo + self.earth_ir
+
+    @property
+    def total(self):
+        """Q_tot = Q_S + Q_alb + Q_E summed over the faces (Eq 3), W, shape (n,)."""
+        return self.per_face.sum(axis=1)
+
+
+def face_normals_local(spacecraft):
+    """The faces' outward normals in the local frame for velocity-nadir attitude, (6, 3)."""
+    return spacecraft.normals @ LOCAL_FROM_BODY.T
+
+
+def face_tilts(spacecraft):
+    """Angle between each face normal and nadir, rad (0 bottom, π/2 sides, π top)."""
+    return np.arccos(np.clip(-face_normals_local(spacecraft)[:, 2], -1.0, 1.0))
+
+
+def solar_load(spacecraft, radius, beta, true_anomaly, solar_constant=k.SOLAR_CONSTANT):
+    """Q_S,i = α_i A_i I_s cos b_i where cos b_i = n̂_i·ŝ > 0 and the satellite is
+    sunlit (Eqs 5, 6), else 0; W, shape (n, 6)."""
+    in_range("solar_constant", solar_constant, 0.0, np.inf, low_open=True, unit="W/m²")
+    sun = sun_direction_local(beta, true_anomaly)
+    cos_b = sun @ face_normals_local(spacecraft).T
+    lit = ~in_eclipse(beta, true_anomaly, radius)
+    return (spacecraft.absorptivity * spacecraft.areas * solar_constant) * np.clip(cos_b, 0.0, None) * lit[:, None]
+
+
+def albedo_load(spacecraft, radius, beta, true_anomaly, albedo=k.ALBEDO, solar_constant=k.SOLAR_CONSTANT):
+    """Q_alb,i = α_i A_i γ I_s F̃_iE(ν) (Eq 21), W, shape (n, 6)."""
+    in_range("albedo", albedo, 0.0, 1.0)
+    in_range("solar_constant", solar_constant, 0.0, np.inf, low_open=True, unit="W/m²")
+    sun = sun_direction_local(beta, true_anomaly)
+    factor = albedo_view_factor(face_normals_local(spacecraft)[None, :, :], sun[:, None, :], radius)
+    return (spacecraft.absorptivity * spacecraft.areas * albedo * solar_constant) * factor
+
+
+def earth_ir_load(spacecraft, radius, earth_ir=k.EARTH_IR):
+    """Q_E,i = ε_i A_i I_E F_iE (Eq 12), W, shape (6,): constant along the orbit."""
+    in_range("earth_ir", earth_ir, 0.0, np.inf, unit="W/m²")
+    return spacecraft.emissivity * spacecraft.areas * earth_ir * earth_ir_view_factor(face_tilts(spacecraft), radius)
+
+
+def heat_loads(spacecraft, radius, beta, true_anomaly):
+    """Solar, albedo and Earth-IR heat absorbed by each face along a circular orbit.
+
+    ``spacecraft`` a :class:`Spacecraft`; ``radius`` the orbit radius, m; ``beta`` the
+    angle between the orbit plane and the Sun, rad in [−π/2, π/2]; ``true_anomaly`` ν,
+    rad, a number or 1-D array, measured from the orbit point nearest the Sun.
+    Velocity-nadir attitude, Earth's cylindrical shadow, the paper's environment
+    (I_s = 1367 W/m², γ = 0.273, I_E = 213 W/m²). Returns :class:`HeatLoads` in W.
+    """
+    if not isinstance(spacecraft, Spacecraft):
+        raise ValueError(f"spacecraft must be a Spacecraft (see libertad2()), got {type(spacecraft).__name__}")
+    radius = check_radius(radius)
+    beta = check_beta(beta)
+    if beta.ndim:
+        raise ValueError(f"beta must be a single number, rad in [-pi/2, pi/2], got an array of shape {beta.shape}")
+    beta = float(beta)
+    nu = angles_1d("true_anomaly", true_anomaly)
+    solar = solar_load(spacecraft, radius, beta, nu)
+    albedo = albedo_load(spacecraft, radius, beta, nu)
+    earth_ir = np.broadcast_to(earth_ir_load(spacecraft, radius), solar.shape).copy()
+    return HeatLoads(true_anomaly=nu, solar=solar, albedo=albedo, earth_ir=earth_ir)
+

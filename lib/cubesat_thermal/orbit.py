@@ -1,0 +1,123 @@
+"""Circular orbits: mean motion, period, eclipse, J₂ nodal regression, and the
+velocity-nadir attitude frame (Eqs 4, 9, 10, 42, 44).
+
+>>> from cubesat_thermal import CircularOrbit
+>>> orbit = CircularOrbit(7110e3)
+>>> round(orbit.period / 60, 1), round(float(np.degrees(orbit.eclipse_half_angle)), 1)
+(99.4, 63.8)
+
+The *local frame* used by the heat loads is the orbital (velocity-nadir) frame:
+``x`` along the velocity, ``y`` along the orbit normal l̂ = r × v / |r × v|, ``z``
+toward the zenith. A satellite in velocity-nadir attitude keeps its body axes fixed
+in it: e1 = z (top), e3 = x (front) and e2 = e3 × e1 = −y (right).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import constants as k
+from ._validation import angles_1d, in_range, scalar
+
+#: Body axes (e1, e2, e3) to local frame (x along-track, y orbit normal, z zenith)
+#: for velocity-nadir attitude: the columns are e1, e2, e3 in local coordinates.
+LOCAL_FROM_BODY = np.array([
+    [0.0, 0.0, 1.0],
+    [0.0, -1.0, 0.0],
+    [1.0, 0.0, 0.0],
+])
+
+
+def check_radius(radius):
+    """An orbit radius (m) above Earth's surface, as a float."""
+    return scalar("radius", radius, k.EARTH_RADIUS, np.inf, low_open=True, unit="m (Earth's radius is 6378 km)")
+
+
+def check_beta(beta):
+    """β angle(s) in [−π/2, π/2] rad, as an array."""
+    return in_range("beta", beta, -np.pi / 2, np.pi / 2, unit="rad")
+
+
+@dataclass(frozen=True)
+class CircularOrbit:
+    """A circular orbit of radius R (m), inclination i and RAAN Ω (rad, at epoch)."""
+
+    radius: float
+    inclination: float = np.pi / 2
+    raan: float = 0.0
+
+    def __post_init__(self):
+        check_radius(self.radius)
+        scalar("inclination", self.inclination, 0.0, np.pi, unit="rad")
+        scalar("raan", self.raan, -np.inf, np.inf, unit="rad")
+
+    @property
+    def altitude(self):
+        """Height above Earth's equatorial radius, m."""
+        return self.radius - k.EARTH_RADIUS
+
+    @property
+    def mean_motion(self):
+        """ω = √(μ / R³) (Eq 9), rad/s."""
+        return np.sqrt(k.EARTH_MU / self.radius**3)
+
+    @property
+    def period(self):
+        """P = 2π / ω (Eq 10), s."""
+        return 2.0 * np.pi / self.mean_motion
+
+    @property
+    def eclipse_half_angle(self):
+        """ξ = asin(R_E / R) (Eq 4), rad: half the eclipse arc at β = 0, and the β
+        above which the orbit sees no eclipse at all."""
+        return np.arcsin(k.EARTH_RADIUS / self.radius)
+
+    @property
+    def nodal_regression_rate(self):
+        """Ω̇ = (3 J₂ R_E² / 2R²) ω cos i (Eq 44), rad/s, in the paper's convention
+        Ω(t) = Ω₀ − Ω̇ t (Eq 43). Negative for i > 90°, so Ω grows: the node moves east."""
+        return 1.5 * k.EARTH_J2 * (k.EARTH_RADIUS / self.radius) ** 2 * self.mean_motion * np.cos(self.inclination)
+
+    def raan_at(self, t):
+        """Ω(t) = Ω₀ − Ω̇ t (Eq 43), rad, for times t (s) since epoch."""
+        return self.raan - self.nodal_regression_rate * np.asarray(t, dtype=float)
+
+    def normal(self, t=0.0):
+        """Unit orbit normal l̂ in the geocentric equatorial frame (Eq 42) at time t (s),
+        shape (..., 3)."""
+        return orbit_normal(self.inclination, self.raan_at(t))
+
+
+def orbit_normal(inclination, raan):
+    """l̂ = sin i sin Ω u₁ − sin i cos Ω u₂ + cos i u₃ (Eq 42), shape (..., 3)."""
+    i = np.asarray(inclination, dtype=float)
+    raan = np.asarray(raan, dtype=float)
+    i, raan = np.broadcast_arrays(i, raan)
+    return np.stack([np.sin(i) * np.sin(raan), -np.sin(i) * np.cos(raan), np.cos(i)], axis=-1)
+
+
+def sun_direction_local(beta, true_anomaly):
+    """The solar vector ŝ in the local frame, shape (len(true_anomaly), 3).
+
+    For a circular orbit whose plane makes the angle β with the Sun, with the true
+    anomaly ν measured from the orbit point nearest the Sun (the paper's ν at β = 0):
+    ŝ = (−cos β sin ν, sin β, cos β cos ν) in (along-track, orbit normal, zenith).
+    """
+    beta = float(check_beta(beta))
+    nu = angles_1d("true_anomaly", true_anomaly)
+    cb = np.cos(beta)
+    return np.stack([-cb * np.sin(nu), np.full_like(nu, np.sin(beta)), cb * np.cos(nu)], axis=-1)
+
+
+def in_eclipse(beta, true_anomaly, radius):
+    """True where the satellite is inside Earth's cylindrical shadow.
+
+    Behind the Earth (ŝ·r̂ < 0) and closer to the shadow axis than R_E:
+    cos β cos ν < −cos ξ. At β = 0 that is 180° − ξ < ν < 180° + ξ (Fig 3); for
+    |β| ≥ ξ there is no eclipse.
+    """
+    radius = check_radius(radius)
+    beta = float(check_beta(beta))
+    nu = angles_1d("true_anomaly", true_anomaly)
+    cos_xi = np.sqrt(1.0 - (k.EARTH_RADIUS / radius) ** 2)
+    return np.cos(beta) * np.cos(nu) < -cos_xi

@@ -1,0 +1,158 @@
+"""The spacecraft as six flat faces with areas and surface optics (Eqs 2, 7, 18).
+
+>>> from cubesat_thermal import libertad2
+>>> sc = libertad2()
+>>> sc.face_names
+('front', 'bottom', 'left', 'top', 'right', 'rear')
+>>> round(float(sc.absorptivity[2]), 3), round(float(sc.emissivity[2]), 3)
+(0.578, 0.557)
+
+Body axes (Fig 1 of the paper): ``e1`` points away from Earth (the top face's normal,
+so ``-e1`` is nadir and the camera looks through the bottom face), ``e3`` along the
+long edges and the velocity (the front face's normal), ``e2 = e3 × e1``. With the
+satellite pictured as a small car driving along ``e3`` with its bottom to the ground,
+the right face looks along ``+e2`` and the left face along ``-e2``.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import constants as k
+from ._validation import optical, scalar
+
+#: Face order of the paper (index i = 1..6 in Fig 1 and Table 2).
+FACE_NAMES = ("front", "bottom", "left", "top", "right", "rear")
+
+_BODY_NORMALS = {
+    "front": (0.0, 0.0, 1.0),
+    "bottom": (-1.0, 0.0, 0.0),
+    "left": (0.0, -1.0, 0.0),
+    "top": (1.0, 0.0, 0.0),
+    "right": (0.0, 1.0, 0.0),
+    "rear": (0.0, 0.0, -1.0),
+}
+
+#: Faces that carry six solar cells each.
+CELL_FACES = ("left", "top", "right")
+
+
+@dataclass(frozen=True)
+class Face:
+    """One flat face: its name, outward normal in body axes (e1, e2, e3), area (m²),
+    absorptivity α and emissivity ε (both in (0, 1]), and whether it carries cells."""
+
+    name: str
+    normal: tuple
+    area: float
+    absorptivity: float
+    emissivity: float
+    has_cells: bool = False
+
+    def __post_init__(self):
+        scalar("area", self.area, 0.0, np.inf, low_open=True, unit="m²")
+        optical(f"absorptivity of the {self.name} face", self.absorptivity)
+        optical(f"emissivity of the {self.name} face", self.emissivity)
+        n = np.asarray(self.normal, dtype=float)
+        if n.shape != (3,) or not np.isclose(np.linalg.norm(n), 1.0):
+            raise ValueError(f"normal of the {self.name} face must be a unit 3-vector, got {self.normal!r}")
+
+
+@dataclass(frozen=True)
+class Spacecraft:
+    """A single-node spacecraft: its faces, in the paper's order."""
+
+    faces: tuple
+
+    @property
+    def face_names(self):
+        return tuple(f.name for f in self.faces)
+
+    @property
+    def areas(self):
+        """Face areas A_i, m²."""
+        return np.array([f.area for f in self.faces])
+
+    @property
+    def absorptivity(self):
+        """Face absorptivities α_i (the cell faces carry α_avg, Eq 7)."""
+        return np.array([f.absorptivity for f in self.faces])
+
+    @property
+    def emissivity(self):
+        """Face emissivities ε_i (the cell faces carry ε_avg, Eq 18)."""
+        return np.array([f.emissivity for f in self.faces])
+
+    @property
+    def normals(self):
+        """Outward face normals in body axes (e1, e2, e3), shape (6, 3)."""
+        return np.array([f.normal for f in self.faces], dtype=float)
+
+    @property
+    def a_eff(self):
+        """Effective radiating area A_eff = Σ A_i ε_i (Eq 2), m²."""
+        return effective_area(self.areas, self.emissivity)
+
+    def face(self, name):
+        """The face called ``name``; a ValueError lists the names there are."""
+        for f in self.faces:
+            if f.name == name:
+                return f
+        raise ValueError(f"face must be one of {self.face_names}, got {name!r}")
+
+
+def effective_area(areas, emissivity):
+    """A_eff = Σ_i A_i ε_i (Eq 2), m², summed over the last axis."""
+    return np.sum(np.asarray(areas) * np.asarray(emissivity), axis=-1)
+
+
+def average_absorptivity(cell_fraction, alpha_u, cell_absorptivity=k.CELL_ABSORPTIVITY,
+                         cell_efficiency=k.CELL_EFFICIENCY):
+    """α_avg = f_c (α_c − η) + (1 − f_c) α_u (Eq 7): a partly celled face's absorptivity.
+
+    The cells turn the fraction η of what they absorb into electricity, so their
+    effective absorptivity is α_c − η.
+    """
+    f = scalar("cell_fraction", cell_fraction, 0.0, 1.0)
+    alpha_u = optical("alpha_u", alpha_u)
+    alpha_c = optical("cell_absorptivity", cell_absorptivity)
+    eta = scalar("cell_efficiency", cell_efficiency, 0.0, alpha_c, high_open=True)
+    return f * (alpha_c - eta) + (1.0 - f) * alpha_u
+
+
+def average_emissivity(cell_fraction, eps_u, cell_emissivity=k.CELL_EMISSIVITY):
+    """ε_avg = f_c ε_c + (1 − f_c) ε_u (Eq 18): a partly celled face's emissivity."""
+    f = scalar("cell_fraction", cell_fraction, 0.0, 1.0)
+    eps_u = optical("eps_u", eps_u)
+    eps_c = optical("cell_emissivity", cell_emissivity)
+    return f * eps_c + (1.0 - f) * eps_u
+
+
+def libertad2(eps_u=k.BARE_EMISSIVITY, alpha_u=k.BARE_ABSORPTIVITY, cell_fraction=k.CELL_FRACTION,
+              cell_absorptivity=k.CELL_ABSORPTIVITY, cell_efficiency=k.CELL_EFFICIENCY,
+              cell_emissivity=k.CELL_EMISSIVITY):
+    """Libertad 2: a 10 × 10 × 30 cm box, solar cells on the left, top and right faces.
+
+    ``eps_u`` and ``alpha_u`` are the bare (non-cell) surface finish; the cell faces mix
+    it with the cells by Eqs 7 and 18. Defaults are the paper's: ε_u = 0.05, α_u = 0.5,
+    f_c = 60.36 %, α_c = 0.91, η = 0.28, ε_c = 0.89, which give α_avg = 0.578 and
+    ε_avg = 0.557.
+    """
+    eps_u = optical("eps_u", eps_u)
+    alpha_u = optical("alpha_u", alpha_u)
+    alpha_avg = average_absorptivity(cell_fraction, alpha_u, cell_absorptivity, cell_efficiency)
+    eps_avg = average_emissivity(cell_fraction, eps_u, cell_emissivity)
+    end = k.SHORT_SIDE * k.SHORT_SIDE
+    side = k.SHORT_SIDE * k.LONG_SIDE
+    faces = []
+    for name in FACE_NAMES:
+        cells = name in CELL_FACES
+        faces.append(Face(
+            name=name,
+            normal=_BODY_NORMALS[name],
+            area=end if name in ("front", "rear") else side,
+            absorptivity=alpha_avg if cells else alpha_u,
+            emissivity=eps_avg if cells else eps_u,
+            has_cells=cells,
+        ))
+    return Spacecraft(tuple(faces))
