@@ -11,12 +11,12 @@ from .constants import ORBIT_RADIUS, HEAT_CAPACITY
 from .spacecraft import Face, Spacecraft, libertad2, average_absorptivity, average_emissivity, effective_area
 from .orbit import CircularOrbit, in_eclipse, sun_direction_local
 from .viewfactors import earth_ir_view_factor, albedo_view_factor
-from .fluxes import HeatLoads, heat_loads
+from .fluxes import HeatLoads, LoadFactors, heat_loads, load_factors
 
 __all__ = [
     "ORBIT_RADIUS", "HEAT_CAPACITY",
     "Face", "Spacecraft", "libertad2", "average_absorptivity", "average_emissivity", "effective_area",
     "CircularOrbit", "in_eclipse", "sun_direction_local",
     "earth_ir_view_factor", "albedo_view_factor",
-    "HeatLoads", "heat_loads",
+    "HeatLoads", "LoadFactors", "heat_loads", "load_factors",
 ]

@@ -21,7 +21,7 @@ from . import constants as k
 from .orbit import LOCAL_FROM_BODY, check_beta, check_radius, in_eclipse, sun_direction_local
 from .spacecraft import Spacecraft
 from .viewfactors import albedo_view_factor, earth_ir_view_factor
-from ._validation import angles_1d, in_range
+from ._validation import angles_1d
 
 
 @dataclass(frozen=True)
@@ -54,29 +54,47 @@ def face_tilts(spacecraft):
     return np.arccos(np.clip(-face_normals_local(spacecraft)[:, 2], -1.0, 1.0))
 
 
-def solar_load(spacecraft, radius, beta, true_anomaly, solar_constant=k.SOLAR_CONSTANT):
-    """Q_S,i = α_i A_i I_s cos b_i where cos b_i = n̂_i·ŝ > 0 and the satellite is
-    sunlit (Eqs 5, 6), else 0; W, shape (n, 6)."""
-    in_range("solar_constant", solar_constant, 0.0, np.inf, low_open=True, unit="W/m²")
-    sun = sun_direction_local(beta, true_anomaly)
-    cos_b = sun @ face_normals_local(spacecraft).T
-    lit = ~in_eclipse(beta, true_anomaly, radius)
-    return (spacecraft.absorptivity * spacecraft.areas * solar_constant) * np.clip(cos_b, 0.0, None) * lit[:, None]
+@dataclass(frozen=True)
+class LoadFactors:
+    """Heat per unit absorptivity (solar, albedo) or emissivity (Earth IR) of each face,
+    W, shape (len(true_anomaly), 6): the geometry of the loads, free of surface optics.
+    Multiply by a spacecraft's α_i or ε_i to get its loads; the widgets and the
+    emissivity sweeps reuse one LoadFactors for many surface finishes."""
+
+    true_anomaly: np.ndarray
+    solar: np.ndarray
+    albedo: np.ndarray
+    earth_ir: np.ndarray
+
+    def loads(self, spacecraft):
+        """The :class:`HeatLoads` of ``spacecraft`` under this geometry."""
+        if not isinstance(spacecraft, Spacecraft):
+            raise ValueError(f"spacecraft must be a Spacecraft (see libertad2()), got {type(spacecraft).__name__}")
+        alpha, eps = spacecraft.absorptivity, spacecraft.emissivity
+        return HeatLoads(self.true_anomaly, self.solar * alpha, self.albedo * alpha, self.earth_ir * eps)
 
 
-def albedo_load(spacecraft, radius, beta, true_anomaly, albedo=k.ALBEDO, solar_constant=k.SOLAR_CONSTANT):
-    """Q_alb,i = α_i A_i γ I_s F̃_iE(ν) (Eq 21), W, shape (n, 6)."""
-    in_range("albedo", albedo, 0.0, 1.0)
-    in_range("solar_constant", solar_constant, 0.0, np.inf, low_open=True, unit="W/m²")
-    sun = sun_direction_local(beta, true_anomaly)
-    factor = albedo_view_factor(face_normals_local(spacecraft)[None, :, :], sun[:, None, :], radius)
-    return (spacecraft.absorptivity * spacecraft.areas * albedo * solar_constant) * factor
-
-
-def earth_ir_load(spacecraft, radius, earth_ir=k.EARTH_IR):
-    """Q_E,i = ε_i A_i I_E F_iE (Eq 12), W, shape (6,): constant along the orbit."""
-    in_range("earth_ir", earth_ir, 0.0, np.inf, unit="W/m²")
-    return spacecraft.emissivity * spacecraft.areas * earth_ir * earth_ir_view_factor(face_tilts(spacecraft), radius)
+def load_factors(spacecraft, radius, beta, true_anomaly):
+    """The optics-free part of :func:`heat_loads`: face areas times irradiance times
+    geometry. Solar A_i I_s cos b_i⁺ (Eqs 5, 6, zero in eclipse), albedo A_i γ I_s F̃_iE(ν)
+    (Eq 21) and Earth IR A_i I_E F_iE (Eq 12), W, each (n, 6). Only the spacecraft's
+    face areas and normals are used."""
+    if not isinstance(spacecraft, Spacecraft):
+        raise ValueError(f"spacecraft must be a Spacecraft (see libertad2()), got {type(spacecraft).__name__}")
+    radius = check_radius(radius)
+    beta = check_beta(beta)
+    if beta.ndim:
+        raise ValueError(f"beta must be a single number, rad in [-pi/2, pi/2], got an array of shape {beta.shape}")
+    beta = float(beta)
+    nu = angles_1d("true_anomaly", true_anomaly)
+    normals = face_normals_local(spacecraft)
+    areas = spacecraft.areas
+    sun = sun_direction_local(beta, nu)
+    lit = ~in_eclipse(beta, nu, radius)
+    solar = areas * k.SOLAR_CONSTANT * np.clip(sun @ normals.T, 0.0, None) * lit[:, None]
+    albedo = areas * k.ALBEDO * k.SOLAR_CONSTANT * albedo_view_factor(normals[None, :, :], sun[:, None, :], radius)
+    earth_ir = areas * k.EARTH_IR * earth_ir_view_factor(face_tilts(spacecraft), radius)
+    return LoadFactors(nu, solar, albedo, np.broadcast_to(earth_ir, solar.shape).copy())
 
 
 def heat_loads(spacecraft, radius, beta, true_anomaly):
@@ -88,16 +106,4 @@ def heat_loads(spacecraft, radius, beta, true_anomaly):
     Velocity-nadir attitude, Earth's cylindrical shadow, the paper's environment
     (I_s = 1367 W/m², γ = 0.273, I_E = 213 W/m²). Returns :class:`HeatLoads` in W.
     """
-    if not isinstance(spacecraft, Spacecraft):
-        raise ValueError(f"spacecraft must be a Spacecraft (see libertad2()), got {type(spacecraft).__name__}")
-    radius = check_radius(radius)
-    beta = check_beta(beta)
-    if beta.ndim:
-        raise ValueError(f"beta must be a single number, rad in [-pi/2, pi/2], got an array of shape {beta.shape}")
-    beta = float(beta)
-    nu = angles_1d("true_anomaly", true_anomaly)
-    solar = solar_load(spacecraft, radius, beta, nu)
-    albedo = albedo_load(spacecraft, radius, beta, nu)
-    earth_ir = np.broadcast_to(earth_ir_load(spacecraft, radius), solar.shape).copy()
-    return HeatLoads(true_anomaly=nu, solar=solar, albedo=albedo, earth_ir=earth_ir)
-
+    return load_factors(spacecraft, radius, beta, true_anomaly).loads(spacecraft)
