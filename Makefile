@@ -21,8 +21,10 @@ book: $(STAMP)
 
 ## test: library unit tests, then every notebook re-executed under nbval
 test: $(STAMP)
-	$(PY) -m pytest tests
-	$(PY) -m pytest --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg notebooks
+	$(PY) -m pytest tests --doctest-modules lib/cubesat_thermal
+	@if ls notebooks/*.ipynb >/dev/null 2>&1; then \
+	  $(PY) -m pytest --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env notebooks; \
+	else echo "notebooks/ holds no chapter yet: nbval had nothing to execute"; fi
 
 ## lab: JupyterLab on the notebooks, for class
 lab: $(STAMP)

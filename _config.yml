@@ -11,7 +11,7 @@ execute:
   allow_errors: false
   exclude_patterns: []
 
-exclude_patterns: [_build, .venv, "**.ipynb_checkpoints", README.md, benchmarks, tests, lib]
+exclude_patterns: [_build, .venv, .pytest_cache, "**/.pytest_cache", .git, .ci, "**.ipynb_checkpoints", README.md, benchmarks, tests, lib]
 
 bibtex_bibfiles:
   - book/references.bib

@@ -1,6 +1,6 @@
 format: jb-book
 root: book/intro
 parts:
-  - caption: The book
+  - caption: Back matter
     chapters:
       - file: book/references

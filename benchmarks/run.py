@@ -1,9 +1,12 @@
 """Speed measurements, printed as a table: `make bench`. Never asserted.
 
-Every ``benchmarks/bench_*.py`` module defines ``cases()``, yielding
-``(name, function, note)``: ``function`` takes no argument; ``note`` says what the
-number should be compared with (a budget, or the case it is a ratio against). Each
-function is called once to warm up, then timed as the best of several repeats.
+Every ``benchmarks/bench_*.py`` module defines ``cases()``, yielding tuples
+``(name, function, note)`` or ``(name, function, note, scale)``: ``function`` takes no
+argument; the time printed is the time of one call multiplied by ``scale`` (to
+extrapolate a slow method measured on part of the work); ``note`` says what to compare
+with (a budget). A note of the form ``"vs <case name>"`` prints the ratio of the two
+times. Each function is called once to warm up, then timed as the best of repeats
+(a single further call for functions slower than half a second).
 """
 
 import importlib.util
@@ -14,8 +17,14 @@ import time
 HERE = pathlib.Path(__file__).parent
 
 
-def best_time(function, repeat=7, min_seconds=0.2):
+def best_time(function, repeat=7, min_seconds=0.3):
+    start = time.perf_counter()
     function()
+    first = time.perf_counter() - start
+    if first > 0.5:
+        start = time.perf_counter()
+        function()
+        return min(first, time.perf_counter() - start)
     best = float("inf")
     for _ in range(repeat):
         calls, start = 0, time.perf_counter()
@@ -30,18 +39,23 @@ def best_time(function, repeat=7, min_seconds=0.2):
 
 
 def main(pattern="bench_*.py"):
-    rows = []
+    print(f"{'module':<8} {'case':<58} {'time':>12}   note")
+    times = {}
     for path in sorted(HERE.glob(pattern)):
         spec = importlib.util.spec_from_file_location(path.stem, path)
         module = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(module)
-        for name, function, note in module.cases():
-            seconds = best_time(function)
-            rows.append((path.stem.removeprefix("bench_"), name, seconds, note))
-            print(f"{rows[-1][0]:<10} {name:<55} {seconds * 1e3:>10.2f} ms   {note}", flush=True)
-    return rows
+        for case in module.cases():
+            name, function, note = case[:3]
+            scale = case[3] if len(case) > 3 else 1.0
+            seconds = best_time(function) * scale
+            times[name] = seconds
+            if note.startswith("vs "):
+                other = note[3:]
+                note = f"{seconds / times[other]:.0f}× the time of '{other}'" if other in times else note
+            print(f"{path.stem.removeprefix('bench_'):<8} {name:<58} {seconds * 1e3:>9.2f} ms   {note}", flush=True)
+    return times
 
 
 if __name__ == "__main__":
-    print(f"{'module':<10} {'case':<55} {'time':>13}   note")
     main(*sys.argv[1:])

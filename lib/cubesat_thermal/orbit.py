@@ -1,9 +1,10 @@
 """Circular orbits: mean motion, period, eclipse, J₂ nodal regression, and the
 velocity-nadir attitude frame (Eqs 4, 9, 10, 42, 44).
 
+>>> import math
 >>> from cubesat_thermal import CircularOrbit
 >>> orbit = CircularOrbit(7110e3)
->>> round(orbit.period / 60, 1), round(float(np.degrees(orbit.eclipse_half_angle)), 1)
+>>> round(orbit.period / 60, 1), round(math.degrees(orbit.eclipse_half_angle), 1)
 (99.4, 63.8)
 
 The *local frame* used by the heat loads is the orbital (velocity-nadir) frame:
@@ -59,7 +60,7 @@ class CircularOrbit:
     @property
     def mean_motion(self):
         """ω = √(μ / R³) (Eq 9), rad/s."""
-        return np.sqrt(k.EARTH_MU / self.radius**3)
+        return float(np.sqrt(k.EARTH_MU / self.radius**3))
 
     @property
     def period(self):
@@ -70,13 +71,13 @@ class CircularOrbit:
     def eclipse_half_angle(self):
         """ξ = asin(R_E / R) (Eq 4), rad: half the eclipse arc at β = 0, and the β
         above which the orbit sees no eclipse at all."""
-        return np.arcsin(k.EARTH_RADIUS / self.radius)
+        return float(np.arcsin(k.EARTH_RADIUS / self.radius))
 
     @property
     def nodal_regression_rate(self):
         """Ω̇ = (3 J₂ R_E² / 2R²) ω cos i (Eq 44), rad/s, in the paper's convention
         Ω(t) = Ω₀ − Ω̇ t (Eq 43). Negative for i > 90°, so Ω grows: the node moves east."""
-        return 1.5 * k.EARTH_J2 * (k.EARTH_RADIUS / self.radius) ** 2 * self.mean_motion * np.cos(self.inclination)
+        return float(1.5 * k.EARTH_J2 * (k.EARTH_RADIUS / self.radius) ** 2 * self.mean_motion * np.cos(self.inclination))
 
     def raan_at(self, t):
         """Ω(t) = Ω₀ − Ω̇ t (Eq 43), rad, for times t (s) since epoch."""

@@ -134,7 +134,10 @@ def albedo_view_factor(normal, sun, radius):
     normal = unit_vectors("normal", normal)
     sun = unit_vectors("sun", sun)
     h = check_radius(radius) / k.EARTH_RADIUS
-    shape = np.broadcast_shapes(normal.shape, sun.shape)
+    try:
+        shape = np.broadcast_shapes(normal.shape, sun.shape)
+    except ValueError:
+        raise ValueError(f"normal and sun must broadcast together, got shapes {normal.shape} and {sun.shape}") from None
     n = np.broadcast_to(normal, shape).reshape(-1, 3)
     s = np.broadcast_to(sun, shape).reshape(-1, 3)
     out = np.zeros(n.shape[0])

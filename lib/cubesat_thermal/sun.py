@@ -1,0 +1,209 @@
+"""The Sun seen from the Earth's centre: Julian date, the low-precision algorithm of
+the paper's Appendix A (Fitzpatrick 2010), and the solar vector ŝ (Eq 45).
+
+>>> from datetime import datetime
+>>> import numpy as np
+>>> from cubesat_thermal.sun import julian_date, sun_right_ascension_declination
+>>> jd = julian_date(datetime(2019, 4, 19))          # the paper's launch, 0 h UTC
+>>> jd
+2458592.5
+>>> right_ascension, declination = sun_right_ascension_declination(jd)
+>>> round(float(np.degrees(right_ascension)), 2), round(float(np.degrees(declination)), 2)
+(26.63, 11.0)
+
+The right ascension Ω_s and declination δ_s come out in the paper's geocentric
+equatorial coordinate system (GECS), whose û₁ points to the vernal equinox *of date*:
+they agree with an ephemeris expressed on the true equator and equinox of date (astropy's
+``TETE``) to about 0.01°, not with one on the J2000 axes (``GCRS``/ICRS), which differ by
+the precession since 2000 (about 0.27° in right ascension in 2019).
+
+Validity. The linear mean elements of Table A1 and the fixed obliquity E = 23.439° are
+fits around the J2000 epoch; the Astronomical Almanac quotes its almost identical
+low-precision formulas as good to 0.01° between 1950 and 2050. The functions here
+accept Julian dates from 1950-01-01 0 h to 2051-01-01 0 h (``JULIAN_DATE_MIN`` to
+``JULIAN_DATE_MAX``) and raise ``ValueError`` outside. Time t' is taken as UTC: the
+≈ 70 s between UTC and the uniform time scale (TT) the elements really use moves the Sun
+by 0.0008°, well inside the algorithm's accuracy.
+"""
+
+import datetime as _dt
+
+import numpy as np
+
+from ._validation import _shown, in_range
+
+# --- Appendix A, Table A1 (Fitzpatrick 2010), and Eq A1-A2 (Vallado 1997) ---------------
+
+#: Reference epoch t'_ep of the mean elements: J2000.0, 2000-01-01 12:00, Julian date.
+J2000 = 2451545.0
+
+#: Sun's mean anomaly at J2000, M_ep, rad (Table A1: 357.588°).
+MEAN_ANOMALY_AT_EPOCH = np.radians(357.588)
+
+#: Rate Ṁ of the Sun's mean anomaly, rad per day (Table A1: 0.98560025°/day).
+MEAN_ANOMALY_RATE = np.radians(0.98560025)
+
+#: Sun's mean ecliptic longitude at J2000, L_ep, rad (Table A1: 280.458°).
+MEAN_LONGITUDE_AT_EPOCH = np.radians(280.458)
+
+#: Rate L̇ of the Sun's mean ecliptic longitude, rad per day (Table A1: 0.98564735°/day).
+MEAN_LONGITUDE_RATE = np.radians(0.98564735)
+
+#: Eccentricity e_E of the Earth's (the Sun's apparent) orbit (Table A1: 0.016711).
+EARTH_ORBIT_ECCENTRICITY = 0.016711
+
+#: Obliquity of the ecliptic E, rad (Appendix A: 23.439°, Vallado 1997).
+OBLIQUITY = np.radians(23.439)
+
+#: Validity range of Appendix A, Julian date: 1950-01-01 0 h UTC ...
+JULIAN_DATE_MIN = 2433282.5
+#: ... to 2051-01-01 0 h UTC (years 1950-2050 inclusive).
+JULIAN_DATE_MAX = 2470172.5
+
+_VALIDITY = "days (Julian date; Appendix A holds for the years 1950-2050)"
+_TWO_PI = 2.0 * np.pi
+_MICROSECONDS_PER_DAY = 86400 * 10**6
+
+
+# --- Julian date -----------------------------------------------------------------------
+
+def _as_datetime64(name, value):
+    """One datetime (naive = UTC, aware converted to UTC) or numpy datetime64, as
+    ``datetime64[us]``."""
+    if isinstance(value, _dt.datetime):
+        if value.tzinfo is not None and value.utcoffset() is not None:
+            value = value.astimezone(_dt.timezone.utc).replace(tzinfo=None)
+        else:
+            value = value.replace(tzinfo=None)
+        return np.datetime64(value, "us")
+    if isinstance(value, np.datetime64) and not np.isnat(value):
+        return value.astype("datetime64[us]")
+    raise ValueError(
+        f"{name} must be a datetime (UTC; naive is taken as UTC) or a sequence of them, "
+        f"got {value!r}"
+    )
+
+
+def _datetime64_array(name, when):
+    """``when`` as an array of ``datetime64[us]`` (UTC), any shape."""
+    if isinstance(when, (_dt.datetime, np.datetime64)):
+        return np.asarray(_as_datetime64(name, when))
+    if isinstance(when, np.ndarray) and np.issubdtype(when.dtype, np.datetime64):
+        if np.any(np.isnat(when)):
+            raise ValueError(f"{name} must not contain NaT (not-a-time), got {_shown(when)}")
+        return when.astype("datetime64[us]")
+    if isinstance(when, (str, bytes)) or not np.iterable(when):
+        raise ValueError(
+            f"{name} must be a datetime (UTC; naive is taken as UTC) or a sequence of them, "
+            f"got {when!r}"
+        )
+    objects = np.asarray(when, dtype=object)
+    if objects.size == 0:
+        raise ValueError(f"{name} must hold at least one datetime, got {when!r}")
+    flat = [_as_datetime64(name, item) for item in objects.ravel()]
+    return np.array(flat, dtype="datetime64[us]").reshape(objects.shape)
+
+
+def julian_date(when):
+    """Julian date t' (days) of a UTC instant: a float, or an array for a sequence.
+
+    ``when`` is a ``datetime.datetime`` (naive is taken as UTC; timezone-aware is
+    converted to UTC), a ``numpy.datetime64`` (taken as UTC), or a sequence or array of
+    them (any shape). The Gregorian-calendar algorithm of Meeus (1998, ch. 7), the
+    same as Vallado (1997, alg. 14) where both apply; resolution 1 µs. The Julian date
+    of the paper's launch instant, 2019-04-19 0 h UTC, is 2458592.5; J2000.0 is 2451545.0.
+    UTC leap seconds (23:59:60) cannot be represented by ``datetime``.
+    """
+    stamps = _datetime64_array("when", when)
+    year = stamps.astype("datetime64[Y]").astype(np.int64) + 1970
+    month_index = stamps.astype("datetime64[M]").astype(np.int64)
+    month = month_index % 12 + 1
+    day = (stamps.astype("datetime64[D]") - stamps.astype("datetime64[M]")).astype(np.int64) + 1
+    microseconds = (stamps - stamps.astype("datetime64[D]")).astype(np.int64)
+
+    # Meeus: January and February count as months 13 and 14 of the previous year.
+    early = month <= 2
+    year = np.where(early, year - 1, year)
+    month = np.where(early, month + 12, month)
+    century = year // 100
+    gregorian = 2 - century + century // 4
+    whole = (
+        np.floor(365.25 * (year + 4716)).astype(np.int64)
+        + np.floor(30.6001 * (month + 1)).astype(np.int64)
+        + day + gregorian
+    )
+    # whole - 1524.5 is the Julian date of 0 h; add the fraction of the day separately so
+    # that no precision is lost in the large integer part.
+    jd = (whole - 1524) - 0.5 + microseconds / _MICROSECONDS_PER_DAY
+    return float(jd) if jd.ndim == 0 else jd
+
+
+# --- Appendix A ------------------------------------------------------------------------
+
+def check_julian_date(jd, name="jd"):
+    """Julian date(s) inside the validity range of Appendix A, as a float array."""
+    return in_range(name, jd, JULIAN_DATE_MIN, JULIAN_DATE_MAX, unit=_VALIDITY)
+
+
+def sun_mean_anomaly(jd):
+    """Sun's mean anomaly M = M_ep + Ṁ (t' − t'_ep) (Appendix Eq A4), rad in [0, 2π).
+
+    ``jd`` is the Julian date t' (days), any shape, within 1950-2050.
+    """
+    jd = check_julian_date(jd)
+    return np.mod(MEAN_ANOMALY_AT_EPOCH + MEAN_ANOMALY_RATE * (jd - J2000), _TWO_PI)
+
+
+def sun_mean_longitude(jd):
+    """Sun's mean ecliptic longitude L = L_ep + L̇ (t' − t'_ep) (Appendix Eq A7), rad in
+    [0, 2π). ``jd`` is the Julian date (days), any shape, within 1950-2050."""
+    jd = check_julian_date(jd)
+    return np.mod(MEAN_LONGITUDE_AT_EPOCH + MEAN_LONGITUDE_RATE * (jd - J2000), _TWO_PI)
+
+
+def sun_ecliptic_longitude(jd):
+    """Sun's ecliptic longitude λ_ecl = L + 2e_E sin M + (5/4) e_E² sin 2M (Appendix
+    Eq A6, with Eqs A4 and A7), rad in [0, 2π).
+
+    ``jd`` is the Julian date (days), any shape, within 1950-2050.
+    """
+    mean_anomaly = sun_mean_anomaly(jd)
+    e = EARTH_ORBIT_ECCENTRICITY
+    longitude = (
+        sun_mean_longitude(jd)
+        + 2.0 * e * np.sin(mean_anomaly)
+        + 1.25 * e**2 * np.sin(2.0 * mean_anomaly)
+    )
+    return np.mod(longitude, _TWO_PI)
+
+
+def sun_right_ascension_declination(jd):
+    """Sun's right ascension Ω_s and declination δ_s, rad (Appendix Eqs A1-A7).
+
+    Ω_s = atan(cos E tan λ_ecl) in the quadrant of λ_ecl (Eq A1, computed with atan2),
+    returned in [0, 2π); δ_s = asin(sin E sin λ_ecl) (Eq A2), in [−E, E]; λ_ecl from
+    Eq A6. ``jd`` is the Julian date (days), any shape, within 1950-2050; both results
+    have the shape of ``jd``. Accurate to about 0.01° against the true equator and
+    equinox of date.
+    """
+    longitude = sun_ecliptic_longitude(jd)
+    sin_longitude = np.sin(longitude)
+    right_ascension = np.mod(np.arctan2(np.cos(OBLIQUITY) * sin_longitude, np.cos(longitude)), _TWO_PI)
+    declination = np.arcsin(np.sin(OBLIQUITY) * sin_longitude)
+    return right_ascension, declination
+
+
+def solar_vector(jd):
+    """Unit solar vector ŝ = cos δ_s cos Ω_s û₁ + cos δ_s sin Ω_s û₂ + sin δ_s û₃ (Eq 45)
+    in the geocentric equatorial frame, dimensionless, shape ``jd.shape + (3,)``.
+
+    ``jd`` is the Julian date (days), any shape, within 1950-2050.
+    """
+    right_ascension, declination = sun_right_ascension_declination(jd)
+    cos_declination = np.cos(declination)
+    return np.stack(
+        [cos_declination * np.cos(right_ascension),
+         cos_declination * np.sin(right_ascension),
+         np.sin(declination)],
+        axis=-1,
+    )

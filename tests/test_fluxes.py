@@ -1,0 +1,68 @@
+"""Heat loads per face: Eq 6 face by face, the eclipse, β = 90°, shapes."""
+
+import numpy as np
+import pytest
+
+import cubesat_thermal as ct
+from cubesat_thermal.fluxes import face_normals_local
+
+R = 7110e3
+NU = np.radians(np.arange(0.0, 360.0, 1.0))
+
+
+@pytest.mark.parametrize("beta_deg", [0.0, 25.0, 55.0, 63.0, 70.0, -40.0])
+def test_solar_is_equation_6_outside_eclipse_and_zero_inside(beta_deg):
+    sc = ct.libertad2()
+    beta = np.radians(beta_deg)
+    loads = ct.heat_loads(sc, R, beta, NU)
+    xi = ct.CircularOrbit(R).eclipse_half_angle
+    # Shadow by hand: the satellite's position r̂ and the Sun in the orbit frame.
+    cos_sun_angle = np.cos(beta) * np.cos(NU)
+    shadow = (cos_sun_angle < 0) & (np.sqrt(1 - cos_sun_angle**2) < np.sin(xi))
+    assert np.all(loads.solar[shadow] == 0.0)
+    sun = np.stack([-np.cos(beta) * np.sin(NU), np.full_like(NU, np.sin(beta)), np.cos(beta) * np.cos(NU)], -1)
+    cos_b = sun @ face_normals_local(sc).T
+    expected = sc.absorptivity * sc.areas * 1367.0 * np.clip(cos_b, 0, None)
+    np.testing.assert_allclose(loads.solar[~shadow], expected[~shadow], rtol=1e-12)
+    assert shadow.any() == (abs(beta) < xi)
+
+
+def test_beta_90_loads_are_constant_and_sunlit():
+    loads = ct.heat_loads(ct.libertad2(), R, np.pi / 2, NU)
+    assert np.ptp(loads.total) < 1e-9
+    assert loads.solar.sum(axis=1).min() > 0
+    # The Sun on the orbit normal shines on the left face only (ŝ = +y = −e2).
+    names = ct.libertad2().face_names
+    lit = loads.solar[0] > 1e-9          # cos(π/2) is 6e-17 in floating point, not 0
+    assert [n for n, on in zip(names, lit) if on] == ["left"]
+
+
+def test_albedo_vanishes_exactly_in_the_eclipse_at_beta_0():
+    # At β = 0 the dark cap begins where the shadow does: ν = 180° ∓ ξ.
+    loads = ct.heat_loads(ct.libertad2(), R, 0.0, NU)
+    xi = np.degrees(ct.CircularOrbit(R).eclipse_half_angle)
+    inside = (np.degrees(NU) > 180 - xi + 0.5) & (np.degrees(NU) < 180 + xi - 0.5)
+    just_before = (np.degrees(NU) > 180 - xi - 5) & (np.degrees(NU) < 180 - xi - 0.5)
+    assert np.all(loads.albedo[inside] == 0.0)
+    assert np.all(loads.albedo[just_before].sum(axis=1) > 0.0)
+
+
+def test_loads_scale_with_optics_and_total_adds_up():
+    geometry = ct.load_factors(ct.libertad2(), R, 0.3, NU)
+    a, b = ct.libertad2(alpha_u=0.2), ct.libertad2(alpha_u=0.8, eps_u=0.9)
+    la, lb = geometry.loads(a), geometry.loads(b)
+    np.testing.assert_allclose(lb.solar * a.absorptivity, la.solar * b.absorptivity, rtol=1e-12)
+    np.testing.assert_allclose(lb.earth_ir * a.emissivity, la.earth_ir * b.emissivity, rtol=1e-12)
+    direct = ct.heat_loads(b, R, 0.3, NU)
+    np.testing.assert_allclose(direct.total, lb.total, rtol=1e-12)
+    np.testing.assert_allclose(direct.total, (direct.solar + direct.albedo + direct.earth_ir).sum(1), rtol=1e-12)
+    assert direct.solar.shape == direct.albedo.shape == direct.earth_ir.shape == (len(NU), 6)
+
+
+def test_mirror_symmetry_of_beta():
+    # β → −β swaps the left and right faces and leaves the total alone.
+    plus = ct.heat_loads(ct.libertad2(), R, 0.4, NU)
+    minus = ct.heat_loads(ct.libertad2(), R, -0.4, NU)
+    np.testing.assert_allclose(plus.total, minus.total, rtol=1e-10)
+    np.testing.assert_allclose(plus.solar[:, 2], minus.solar[:, 4], rtol=1e-10)
+    np.testing.assert_allclose(plus.albedo[:, 2], minus.albedo[:, 4], rtol=1e-8, atol=1e-12)

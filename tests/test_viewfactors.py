@@ -1,0 +1,78 @@
+"""Properties of the view factors that follow from the geometry, derived in the docstrings.
+
+Fully lit cap. Where the whole visible cap is sunlit, cos b_E = n̂_E·ŝ never clips, so
+Eq 22 is linear in ŝ: F̃(ŝ) = V·ŝ with V = ∫ cos a_E cos a_i⁺ n̂_E /(π ρ²) dS. For a face
+whose visible region is symmetric under the mirror x → −x (along-track), V has no
+x-component; at β = 0, ŝ = (−sin ν, 0, cos ν), so F̃(ν) = V_z cos ν = F̃(0) cos ν. That
+holds for the bottom, left and right faces, for |ν| ≤ 90° − θ_M.
+"""
+
+import numpy as np
+import pytest
+
+import cubesat_thermal as ct
+from cubesat_thermal import constants as k
+
+R = 7110e3
+THETA_M = np.arccos(k.EARTH_RADIUS / R)
+
+
+@pytest.mark.parametrize("normal", [[0, 0, -1.0], [0, 1.0, 0], [0, -1.0, 0]])
+def test_fully_lit_cap_follows_cos_nu(normal):
+    nu = np.linspace(-(np.pi / 2 - THETA_M), np.pi / 2 - THETA_M, 41)
+    sun = ct.sun_direction_local(0.0, nu)
+    values = ct.albedo_view_factor(np.array(normal), sun, R)
+    at_noon = ct.albedo_view_factor(np.array(normal), [0, 0, 1.0], R)
+    np.testing.assert_allclose(values, at_noon * np.cos(nu), rtol=1e-9)
+
+
+def test_fully_lit_cap_is_linear_in_the_sun_for_any_face():
+    normal = np.array([np.sin(0.7), 0.3, -np.cos(0.7)])
+    normal /= np.linalg.norm(normal)
+    # V from three sun directions well inside the fully lit set, then a fourth checked.
+    suns = np.array([[0.0, 0.0, 1.0], [0.3, 0.0, 0.954], [0.0, 0.3, 0.954]])
+    suns /= np.linalg.norm(suns, axis=1, keepdims=True)
+    f = ct.albedo_view_factor(normal, suns, R)
+    v = np.linalg.solve(suns, f)
+    probe = np.array([-0.25, 0.2, 0.947])
+    probe /= np.linalg.norm(probe)
+    assert ct.albedo_view_factor(normal, probe, R) == pytest.approx(v @ probe, rel=1e-9)
+
+
+def test_partly_lit_cap_is_below_the_linear_value():
+    # Past 90° − θ_M the terminator cuts off the (negative) dark part, so F̃ > F̃(0) cos ν
+    # while cos ν > 0, and F̃ > 0 up to 90° + θ_M although cos ν < 0 beyond 90°.
+    nu = np.radians([70.0, 85.0, 100.0, 110.0])
+    values = ct.albedo_view_factor([0, 0, -1.0], ct.sun_direction_local(0.0, nu), R)
+    assert np.all(values > ct.albedo_view_factor([0, 0, -1.0], [0, 0, 1.0], R) * np.cos(nu))
+    assert np.all(values > 0)
+
+
+def test_dark_cap_gives_zero():
+    nu = np.linspace(np.pi / 2 + THETA_M, 3 * np.pi / 2 - THETA_M, 25)
+    for normal in ([0, 0, -1.0], [1.0, 0, 0], [0, 1.0, 0]):
+        assert np.all(ct.albedo_view_factor(np.array(normal), ct.sun_direction_local(0.0, nu), R) == 0.0)
+
+
+def test_face_looking_at_space_sees_nothing():
+    sun = ct.sun_direction_local(0.3, np.linspace(0, 2 * np.pi, 13))
+    assert np.all(ct.albedo_view_factor([0, 0, 1.0], sun, R) == 0.0)
+    assert ct.earth_ir_view_factor(np.pi / 2 + np.arcsin(k.EARTH_RADIUS / R), R) == 0.0
+
+
+def test_albedo_never_exceeds_the_ir_factor():
+    # cos b_E ≤ 1, so F̃ ≤ F for the same face.
+    tilts = np.radians([0, 30, 60, 90, 110])
+    normals = np.stack([np.sin(tilts), 0 * tilts, -np.cos(tilts)], -1)
+    sun = ct.sun_direction_local(0.2, np.linspace(0, 2 * np.pi, 37))
+    f_alb = ct.albedo_view_factor(normals[:, None, :], sun[None, :, :], R)
+    assert f_alb.shape == (5, 37)
+    assert np.all(f_alb <= ct.earth_ir_view_factor(tilts, R)[:, None] + 1e-12)
+
+
+def test_ir_view_factor_vectorised_and_continuous():
+    tilt = np.linspace(0, np.pi, 2001)
+    f = ct.earth_ir_view_factor(tilt, R)
+    assert f.shape == tilt.shape
+    assert np.all(np.diff(f) <= 1e-15)               # falls as the face turns away
+    assert np.max(np.abs(np.diff(f))) < 2e-3         # no jump at the regime boundaries
