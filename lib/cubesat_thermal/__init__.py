@@ -12,6 +12,8 @@ from .spacecraft import Face, Spacecraft, libertad2, average_absorptivity, avera
 from .orbit import CircularOrbit, in_eclipse, sun_direction_local
 from .viewfactors import earth_ir_view_factor, albedo_view_factor
 from .fluxes import HeatLoads, LoadFactors, heat_loads, load_factors
+from .sun import julian_date, solar_vector, sun_mean_anomaly, sun_right_ascension_declination
+from .seasons import beta_angle
 
 __all__ = [
     "ORBIT_RADIUS", "HEAT_CAPACITY",
@@ -19,4 +21,5 @@ __all__ = [
     "CircularOrbit", "in_eclipse", "sun_direction_local",
     "earth_ir_view_factor", "albedo_view_factor",
     "HeatLoads", "LoadFactors", "heat_loads", "load_factors",
+    "julian_date", "solar_vector", "sun_mean_anomaly", "sun_right_ascension_declination", "beta_angle",
 ]

@@ -40,8 +40,11 @@ def beta_angle(days, orbit, launch):
     if not isinstance(launch, _dt.datetime):
         raise ValueError(f"launch must be a datetime (UTC), got {launch!r}")
     launch_jd = julian_date(launch)
-    in_range("launch", launch_jd, JULIAN_DATE_MIN, JULIAN_DATE_MAX,
-             unit="as a Julian date (the solar algorithm holds for the years 1950-2050)")
+    if not JULIAN_DATE_MIN <= launch_jd <= JULIAN_DATE_MAX:
+        raise ValueError(
+            f"launch must lie between 1950-01-01 0 h and 2051-01-01 0 h UTC, where the solar "
+            f"algorithm (Appendix A) holds, got {launch!r}"
+        )
     days = in_range("days", days, 0.0, JULIAN_DATE_MAX - launch_jd,
                     unit="days after launch (the solar algorithm holds up to 2051-01-01)")
     sun = solar_vector(launch_jd + days)

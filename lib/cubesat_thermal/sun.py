@@ -19,7 +19,11 @@ the precession since 2000 (about 0.27° in right ascension in 2019).
 
 Validity. The linear mean elements of Table A1 and the fixed obliquity E = 23.439° are
 fits around the J2000 epoch; the Astronomical Almanac quotes its almost identical
-low-precision formulas as good to 0.01° between 1950 and 2050. The functions here
+low-precision formulas as good to 0.01° between 1950 and 2050. Against astropy (ERFA's
+epv00 ephemeris, frame TETE) these formulas stay within 0.015° in right ascension and
+0.010° in declination over 1950-2050, and within 0.0097° and 0.0047° over 2019-2020
+(tests/test_against_astropy.py); most of what is left is the nutation (up to 0.005°)
+and the fixed obliquity, neither of which the algorithm models. The functions here
 accept Julian dates from 1950-01-01 0 h to 2051-01-01 0 h (``JULIAN_DATE_MIN`` to
 ``JULIAN_DATE_MAX``) and raise ``ValueError`` outside. Time t' is taken as UTC: the
 ≈ 70 s between UTC and the uniform time scale (TT) the elements really use moves the Sun
@@ -30,7 +34,7 @@ import datetime as _dt
 
 import numpy as np
 
-from ._validation import _shown, in_range
+from ._validation import _shown, real_array
 
 # --- Appendix A, Table A1 (Fitzpatrick 2010), and Eq A1-A2 (Vallado 1997) ---------------
 
@@ -60,7 +64,6 @@ JULIAN_DATE_MIN = 2433282.5
 #: ... to 2051-01-01 0 h UTC (years 1950-2050 inclusive).
 JULIAN_DATE_MAX = 2470172.5
 
-_VALIDITY = "days (Julian date; Appendix A holds for the years 1950-2050)"
 _TWO_PI = 2.0 * np.pi
 _MICROSECONDS_PER_DAY = 86400 * 10**6
 
@@ -110,7 +113,8 @@ def julian_date(when):
     ``when`` is a ``datetime.datetime`` (naive is taken as UTC; timezone-aware is
     converted to UTC), a ``numpy.datetime64`` (taken as UTC), or a sequence or array of
     them (any shape). The Gregorian-calendar algorithm of Meeus (1998, ch. 7), the
-    same as Vallado (1997, alg. 14) where both apply; resolution 1 µs. The Julian date
+    same as Vallado (1997, alg. 14) where both apply. Exact to the microsecond before the
+    final float, whose spacing near 2.46e6 is 5e-10 days (40 µs). The Julian date
     of the paper's launch instant, 2019-04-19 0 h UTC, is 2458592.5; J2000.0 is 2451545.0.
     UTC leap seconds (23:59:60) cannot be represented by ``datetime``.
     """
@@ -142,7 +146,13 @@ def julian_date(when):
 
 def check_julian_date(jd, name="jd"):
     """Julian date(s) inside the validity range of Appendix A, as a float array."""
-    return in_range(name, jd, JULIAN_DATE_MIN, JULIAN_DATE_MAX, unit=_VALIDITY)
+    value, jd = jd, real_array(name, jd)
+    if np.any(jd < JULIAN_DATE_MIN) or np.any(jd > JULIAN_DATE_MAX):
+        raise ValueError(
+            f"{name} must lie in [{JULIAN_DATE_MIN}, {JULIAN_DATE_MAX}] days, the Julian dates of "
+            f"1950-01-01 0 h and 2051-01-01 0 h UTC between which Appendix A holds, got {_shown(value)}"
+        )
+    return jd
 
 
 def sun_mean_anomaly(jd):

@@ -1,0 +1,235 @@
+"""Julian date, the Sun of Appendix A (Eqs A1-A7, 45) and β (Eqs 41-44): known values,
+geometry and input checks. The comparisons with an ephemeris are in
+test_against_astropy.py."""
+
+from datetime import date, datetime, timedelta, timezone
+
+import numpy as np
+import pytest
+
+from cubesat_thermal import CircularOrbit
+from cubesat_thermal.seasons import beta_angle
+from cubesat_thermal.sun import (
+    JULIAN_DATE_MAX, JULIAN_DATE_MIN, OBLIQUITY, julian_date, solar_vector,
+    sun_ecliptic_longitude, sun_mean_anomaly, sun_right_ascension_declination,
+)
+
+LAUNCH = datetime(2019, 4, 19)
+DEG = np.pi / 180.0
+
+
+# --- Julian date ------------------------------------------------------------------------
+
+@pytest.mark.parametrize("when, expected", [
+    (datetime(2000, 1, 1, 12), 2451545.0),                 # J2000.0
+    (datetime(2019, 4, 19), 2458592.5),                    # the paper's launch
+    (datetime(1957, 10, 4, 19, 26, 24), 2436116.31),       # Meeus (1998) ex. 7.a
+    (datetime(1987, 6, 19, 12), 2446966.0),                # Meeus, table 7.a
+    (datetime(1988, 1, 27), 2447187.5),                    # Meeus, table 7.a
+    (datetime(1600, 1, 1), 2305447.5),                     # Meeus, table 7.a
+    (datetime(1582, 10, 15), 2299160.5),                   # first Gregorian day
+    (datetime(1996, 10, 26, 14, 20), 2450383.09722222),    # Vallado (1997) ex. 1-5
+])
+def test_julian_date_known_values(when, expected):
+    assert julian_date(when) == pytest.approx(expected, abs=1e-8)
+
+
+def test_julian_date_returns_a_float_for_one_datetime():
+    assert isinstance(julian_date(LAUNCH), float)
+
+
+def test_julian_date_converts_timezones_to_utc():
+    bogota = timezone(timedelta(hours=-5))
+    assert julian_date(datetime(2019, 4, 18, 19, tzinfo=bogota)) == 2458592.5
+    assert julian_date(datetime(2019, 4, 19, tzinfo=timezone.utc)) == 2458592.5
+
+
+def test_julian_date_of_sequences_keeps_their_shape():
+    grid = [[LAUNCH + timedelta(days=d + 0.25 * h) for h in range(4)] for d in range(3)]
+    jd = julian_date(grid)
+    assert jd.shape == (3, 4)
+    np.testing.assert_allclose(jd, 2458592.5 + np.arange(3)[:, None] + 0.25 * np.arange(4), atol=1e-9)
+    stamps = np.array(["2019-04-19T00:00", "2000-01-01T12:00"], dtype="datetime64[s]")
+    np.testing.assert_array_equal(julian_date(stamps), [2458592.5, 2451545.0])
+
+
+def test_julian_date_keeps_fractions_of_a_second():
+    step = julian_date(LAUNCH + timedelta(milliseconds=1500)) - julian_date(LAUNCH)
+    assert step == pytest.approx(1.5 / 86400.0, abs=1e-9)    # float spacing: 4.7e-10 days
+
+
+@pytest.mark.parametrize("bad", [
+    "2019-04-19", 2458592.5, None, date(2019, 4, 19), [], [LAUNCH, "tomorrow"],
+    np.datetime64("NaT"), np.array(["2019-04-19", "NaT"], dtype="datetime64[D]"),
+])
+def test_julian_date_rejects_what_is_not_a_datetime(bad):
+    with pytest.raises(ValueError, match="when"):
+        julian_date(bad)
+
+
+# --- Appendix A -------------------------------------------------------------------------
+
+def test_mean_anomaly_is_table_a1_at_j2000_and_advances_at_its_rate():
+    assert float(sun_mean_anomaly(2451545.0)) == pytest.approx(357.588 * DEG, abs=1e-12)
+    assert float(sun_mean_anomaly(2451555.0)) == pytest.approx((357.588 + 9.8560025 - 360) * DEG, abs=1e-12)
+    anomaly = sun_mean_anomaly(np.linspace(JULIAN_DATE_MIN, JULIAN_DATE_MAX, 1001))
+    assert np.all((anomaly >= 0.0) & (anomaly < 2 * np.pi))
+
+
+def test_solar_vector_is_a_unit_vector_with_the_shape_of_jd():
+    jd = 2458592.5 + np.arange(24.0).reshape(2, 3, 4) * 15.2
+    vector = solar_vector(jd)
+    assert vector.shape == (2, 3, 4, 3)
+    np.testing.assert_allclose(np.linalg.norm(vector, axis=-1), 1.0, atol=1e-14)
+    assert solar_vector(2458592.5).shape == (3,)
+
+
+def test_solar_vector_is_eq_45():
+    jd = 2458592.5 + np.arange(0.0, 365.0, 7.0)
+    right_ascension, declination = sun_right_ascension_declination(jd)
+    vector = solar_vector(jd)
+    np.testing.assert_allclose(vector[:, 2], np.sin(declination), atol=1e-15)
+    np.testing.assert_allclose(np.arctan2(vector[:, 1], vector[:, 0]) % (2 * np.pi), right_ascension, atol=1e-12)
+
+
+def test_right_ascension_is_in_the_quadrant_of_the_ecliptic_longitude():
+    jd = 2458592.5 + np.arange(0.0, 366.0, 0.5)
+    right_ascension, _ = sun_right_ascension_declination(jd)
+    longitude = sun_ecliptic_longitude(jd)
+    assert np.all((right_ascension >= 0.0) & (right_ascension < 2 * np.pi))
+    np.testing.assert_array_equal(np.floor(right_ascension / (np.pi / 2)), np.floor(longitude / (np.pi / 2)))
+    # and Eq A1 itself: tan Ω_s = cos E tan λ_ecl
+    np.testing.assert_allclose(np.tan(right_ascension), np.cos(OBLIQUITY) * np.tan(longitude), rtol=1e-9, atol=1e-9)
+
+
+@pytest.mark.parametrize("instant, right_ascension_deg, declination_deg", [
+    (datetime(2019, 3, 20, 21, 58), 0.0, 0.0),             # March equinox (USNO)
+    (datetime(2019, 6, 21, 15, 54), 90.0, 23.439),         # June solstice
+    (datetime(2019, 9, 23, 7, 50), 180.0, 0.0),            # September equinox
+    (datetime(2019, 12, 22, 4, 19), 270.0, -23.439),       # December solstice
+])
+def test_sun_at_the_equinoxes_and_solstices_of_2019(instant, right_ascension_deg, declination_deg):
+    right_ascension, declination = sun_right_ascension_declination(julian_date(instant))
+    ra_error = (np.degrees(right_ascension) - right_ascension_deg + 180.0) % 360.0 - 180.0
+    assert abs(ra_error) < 0.02
+    assert abs(np.degrees(declination) - declination_deg) < 0.01
+
+
+def test_declination_on_the_dates_of_the_solstice_and_equinox():
+    _, june = sun_right_ascension_declination(julian_date(datetime(2019, 6, 21)))
+    assert np.degrees(june) == pytest.approx(23.44, abs=0.01)
+    _, march = sun_right_ascension_declination(julian_date(datetime(2019, 3, 20)))
+    # 22 h before the equinox the Sun is still south of the equator, by ≈ 0.4°/day × 22 h
+    assert -0.5 < np.degrees(march) < -0.25
+
+
+@pytest.mark.parametrize("bad", [
+    np.nan, np.inf, -np.inf, [2458592.5, np.nan],
+    JULIAN_DATE_MIN - 1.0, JULIAN_DATE_MAX + 1.0, 0.0,
+    "2458592.5x", None,
+])
+def test_sun_rejects_bad_julian_dates(bad):
+    for function in (sun_right_ascension_declination, solar_vector, sun_mean_anomaly):
+        with pytest.raises(ValueError, match="jd"):
+            function(bad)
+
+
+def test_out_of_range_message_names_the_range():
+    with pytest.raises(ValueError, match=r"jd must lie in \[2433282\.5, 2470172\.5\].*1950-01-01.*2051-01-01.*got 2400000\.0"):
+        sun_right_ascension_declination(2.4e6)
+
+
+# --- β (Eqs 41-44) ------------------------------------------------------------------------
+
+def paper_orbit(**changes):
+    parameters = dict(radius=7110e3, inclination=98.0 * DEG, raan=184.0 * DEG) | changes
+    return CircularOrbit(**parameters)
+
+
+def test_beta_has_the_shape_of_days_and_is_an_angle():
+    days = np.arange(0.0, 365.0, 0.25).reshape(4, -1)
+    beta = beta_angle(days, paper_orbit(), LAUNCH)
+    assert beta.shape == days.shape
+    assert np.all(np.abs(beta) <= np.pi / 2)
+    assert beta_angle(0.0, paper_orbit(), LAUNCH).shape == ()
+
+
+def test_beta_never_leaves_plus_minus_90_degrees():
+    rng = np.random.default_rng(1)
+    days = np.linspace(0.0, 3650.0, 400)
+    for inclination, raan in rng.uniform([0.0, 0.0], [np.pi, 2 * np.pi], size=(50, 2)):
+        beta = beta_angle(days, paper_orbit(inclination=inclination, raan=raan), LAUNCH)
+        assert np.all(np.isfinite(beta)) and np.all(np.abs(beta) <= np.pi / 2)
+
+
+def test_polar_orbit_with_the_sun_in_its_plane_has_zero_beta():
+    right_ascension, _ = sun_right_ascension_declination(julian_date(LAUNCH))
+    orbit = paper_orbit(inclination=np.pi / 2, raan=float(right_ascension))
+    assert abs(float(beta_angle(0.0, orbit, LAUNCH))) < 1e-12
+    # the node opposite puts the Sun in the plane too
+    opposite = paper_orbit(inclination=np.pi / 2, raan=float(right_ascension) + np.pi)
+    assert abs(float(beta_angle(0.0, opposite, LAUNCH))) < 1e-12
+
+
+@pytest.mark.parametrize("raan_deg", [0.0, 30.0, 60.0, 90.0])
+def test_polar_orbit_at_the_march_equinox_has_beta_equal_to_raan(raan_deg):
+    """Fig 14: for i = 90° and ŝ = û₁, β = Ω."""
+    equinox = datetime(2019, 3, 20, 21, 58)
+    beta = beta_angle(0.0, paper_orbit(inclination=np.pi / 2, raan=raan_deg * DEG), equinox)
+    assert np.degrees(beta) == pytest.approx(raan_deg, abs=0.02)
+
+
+def test_polar_orbit_beta_is_asin_cos_declination_sin_of_the_node_offset():
+    days = np.arange(0.0, 365.0, 3.0)
+    orbit = paper_orbit(inclination=np.pi / 2, raan=40.0 * DEG)
+    right_ascension, declination = sun_right_ascension_declination(julian_date(LAUNCH) + days)
+    expected = np.arcsin(np.cos(declination) * np.sin(orbit.raan - right_ascension))
+    np.testing.assert_allclose(beta_angle(days, orbit, LAUNCH), expected, atol=1e-12)
+
+
+def test_nodal_regression_rate_of_the_paper_orbit():
+    assert np.degrees(paper_orbit().nodal_regression_rate) * 86400.0 == pytest.approx(-0.948, abs=5e-4)
+
+
+def beta_with_node_rate_deg(days, node_rate_deg_per_day):
+    """β with the node written as Ω₀ + rate·t, straight from Eqs 41 and 42."""
+    raan = (184.0 + node_rate_deg_per_day * days) * DEG
+    i = 98.0 * DEG
+    normal = np.stack([np.sin(i) * np.sin(raan), -np.sin(i) * np.cos(raan), np.full_like(raan, np.cos(i))], axis=-1)
+    sun = solar_vector(julian_date(LAUNCH) + days)
+    return np.degrees(np.arcsin(np.sum(sun * normal, axis=-1)))
+
+
+def test_the_node_moves_east_by_0948_degrees_a_day():
+    days = np.arange(0.0, 365.0, 1.0)
+    beta = np.degrees(beta_angle(days, paper_orbit(), LAUNCH))
+    eastward = beta_with_node_rate_deg(days, +0.948)
+    westward = beta_with_node_rate_deg(days, -0.948)
+    frozen = beta_with_node_rate_deg(days, 0.0)
+    # 0.948 is Ω̇ rounded: the nodes part by < 0.0001°/day × 365 days
+    assert np.max(np.abs(beta - eastward)) < 0.05
+    assert np.max(np.abs(beta - westward)) > 10.0
+    assert np.max(np.abs(beta - frozen)) > 10.0
+
+
+@pytest.mark.parametrize("days, match", [
+    (-1.0, "days"), (np.nan, "days"), ([0.0, np.inf], "days"), ("one", "days"),
+    (12000.0, r"days must lie in \[0, 1[0-9.e+]*\]"),
+])
+def test_beta_rejects_bad_days(days, match):
+    with pytest.raises(ValueError, match=match):
+        beta_angle(days, paper_orbit(), LAUNCH)
+
+
+@pytest.mark.parametrize("orbit, launch, match", [
+    ("polar", LAUNCH, "orbit"),
+    (None, LAUNCH, "orbit"),
+    (CircularOrbit(7110e3), "2019-04-19", "launch"),
+    (CircularOrbit(7110e3), date(2019, 4, 19), "launch"),
+    (CircularOrbit(7110e3), [LAUNCH, LAUNCH], "launch"),
+    (CircularOrbit(7110e3), datetime(1949, 12, 31), "launch"),
+    (CircularOrbit(7110e3), datetime(2051, 1, 2), "launch"),
+])
+def test_beta_rejects_bad_orbit_and_launch(orbit, launch, match):
+    with pytest.raises(ValueError, match=match):
+        beta_angle([0.0, 1.0], orbit, launch)
