@@ -3,4 +3,5 @@ root: book/intro
 parts:
   - caption: Back matter
     chapters:
+      - file: book/errata
       - file: book/references

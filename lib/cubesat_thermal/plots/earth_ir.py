@@ -1,0 +1,3 @@
+"""Figures of chapter: earth_ir (filled in with the chapter)."""
+
+__all__ = []

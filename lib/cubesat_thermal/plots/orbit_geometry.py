@@ -1,0 +1,3 @@
+"""Figures of chapter: orbit_geometry (filled in with the chapter)."""
+
+__all__ = []

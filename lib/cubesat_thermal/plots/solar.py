@@ -1,0 +1,3 @@
+"""Figures of chapter: solar (filled in with the chapter)."""
+
+__all__ = []

@@ -1,0 +1,36 @@
+"""Conversions at the edges: the library is SI inside (m, s, K, rad); widgets, axes and
+printed tables speak km, min, °C and degrees through these helpers.
+
+>>> from cubesat_thermal.units import celsius, kelvin
+>>> round(celsius(270.21), 2), kelvin(0.0)
+(-2.94, 273.15)
+"""
+
+import numpy as np
+
+from .constants import EARTH_RADIUS, ZERO_CELSIUS
+
+
+def celsius(kelvin_value):
+    """K → °C."""
+    return np.asarray(kelvin_value, dtype=float) - ZERO_CELSIUS if np.ndim(kelvin_value) else float(kelvin_value) - ZERO_CELSIUS
+
+
+def kelvin(celsius_value):
+    """°C → K."""
+    return np.asarray(celsius_value, dtype=float) + ZERO_CELSIUS if np.ndim(celsius_value) else float(celsius_value) + ZERO_CELSIUS
+
+
+def radius_from_altitude_km(altitude_km):
+    """Orbit radius, m, from the altitude above R_E in km."""
+    return EARTH_RADIUS + 1e3 * np.asarray(altitude_km, dtype=float) if np.ndim(altitude_km) else EARTH_RADIUS + 1e3 * float(altitude_km)
+
+
+def altitude_km(radius):
+    """Altitude above R_E, km, from the orbit radius in m."""
+    return (np.asarray(radius, dtype=float) - EARTH_RADIUS) / 1e3 if np.ndim(radius) else (float(radius) - EARTH_RADIUS) / 1e3
+
+
+def minutes(seconds):
+    """s → min."""
+    return np.asarray(seconds, dtype=float) / 60.0 if np.ndim(seconds) else float(seconds) / 60.0

@@ -1,0 +1,11 @@
+"""The explorers the chapters show under their figures (ipywidgets), thin over the rest
+of the library: each builds its controls, calls the library in ``compute`` and shows
+the result; a value the model rejects shows the library's message instead of a
+traceback. See :mod:`.base` for the pattern."""
+
+from .base import Explorer, slider
+from .spacecraft import *  # noqa: F401,F403
+from .orbit_geometry import *  # noqa: F401,F403
+from .solar import *  # noqa: F401,F403
+from .earth_ir import *  # noqa: F401,F403
+from .albedo import *  # noqa: F401,F403

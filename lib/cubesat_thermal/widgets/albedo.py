@@ -1,0 +1,3 @@
+"""Explorers of chapter: albedo (filled in with the chapter)."""
+
+__all__ = []

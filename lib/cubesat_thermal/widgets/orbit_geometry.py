@@ -1,0 +1,3 @@
+"""Explorers of chapter: orbit_geometry (filled in with the chapter)."""
+
+__all__ = []

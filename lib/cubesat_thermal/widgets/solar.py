@@ -1,0 +1,3 @@
+"""Explorers of chapter: solar (filled in with the chapter)."""
+
+__all__ = []

@@ -1,0 +1,3 @@
+"""Explorers of chapter 00 (filled in with the chapter)."""
+
+__all__ = []
