@@ -14,8 +14,29 @@ $(STAMP): requirements.lock pyproject.toml
 	$(PY) -m ipykernel install --sys-prefix --name python3 >/dev/null
 	@touch $(STAMP)
 
+# MathJax, RequireJS and the widget manager, served from the book's own _static (copied
+# there from _vendor, which is not under _static so no script is added to every page) so
+# math and stored widgets render with no network. Installed from js/package-lock.json.
+VENDOR := _vendor/.stamp
+MATHJAX := js/node_modules/mathjax/es5
+$(VENDOR): js/package.json js/package-lock.json
+	@if ! command -v npm >/dev/null 2>&1; then \
+	  echo "npm not found: the book will load MathJax and the widget manager from their CDNs"; exit 0; fi; \
+	set -e; \
+	npm ci --prefix js --no-audit --no-fund --loglevel=error; \
+	rm -rf _vendor; mkdir -p _vendor/mathjax _vendor/html-manager; \
+	cp -r $(MATHJAX)/tex-chtml.js $(MATHJAX)/input $(MATHJAX)/output $(MATHJAX)/ui $(MATHJAX)/a11y \
+	      $(MATHJAX)/sre $(MATHJAX)/adaptors _vendor/mathjax/; \
+	cp js/node_modules/@jupyter-widgets/html-manager/dist/embed-amd.js \
+	   js/node_modules/@jupyter-widgets/html-manager/dist/*.woff* \
+	   js/node_modules/@jupyter-widgets/html-manager/dist/*.ttf \
+	   js/node_modules/@jupyter-widgets/html-manager/dist/*.eot \
+	   js/node_modules/@jupyter-widgets/html-manager/dist/*.svg _vendor/html-manager/; \
+	cp js/node_modules/requirejs/require.js _vendor/require.js; \
+	touch $@
+
 ## book: build the HTML book into _build/html (any warning or cell error fails it)
-book: $(STAMP)
+book: $(STAMP) $(VENDOR)
 	$(VENV)/bin/jupyter-book build . -W --keep-going
 	@echo "Open _build/html/index.html"
 
@@ -41,4 +62,4 @@ lock:
 	   $(PY) -m pip freeze --all | grep -v -E '^(pip|cubesat.thermal|-e )'; } > requirements.lock
 
 clean:
-	rm -rf _build .pytest_cache
+	rm -rf _build .pytest_cache _vendor js/node_modules

@@ -11,7 +11,7 @@ execute:
   allow_errors: false
   exclude_patterns: []
 
-exclude_patterns: [_build, .venv, .pytest_cache, "**/.pytest_cache", .git, .ci, "**.ipynb_checkpoints", README.md, benchmarks, tests, lib]
+exclude_patterns: [_build, .venv, js, _vendor, .pytest_cache, "**/.pytest_cache", .git, .ci, "**.ipynb_checkpoints", README.md, benchmarks, tests, lib]
 
 bibtex_bibfiles:
   - book/references.bib
@@ -27,7 +27,14 @@ parse:
 sphinx:
   extra_extensions:
     - sphinx_exercise
+  local_extensions:
+    offline_assets: book/_ext
   config:
+    html_static_path: [_vendor]
+    mathjax_path: mathjax/tex-chtml.js
+    nb_ipywidgets_js:
+      require.js: {}
+      html-manager/embed-amd.js: {}
     bibtex_reference_style: author_year
     numfig: true
     math_numfig: true

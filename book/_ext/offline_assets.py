@@ -1,0 +1,32 @@
+"""Serve MathJax and the widget manager from the book's own _static folder.
+
+`make book` installs them into _vendor (from js/package-lock.json) before the build;
+Sphinx copies that folder into the built _static. (It is not itself called _static:
+Jupyter Book adds every script under _static to every page.) Where it is missing (no npm on the machine), the book falls back to the
+CDN defaults of Sphinx and myst-nb, so it still builds, and says so once.
+"""
+
+from pathlib import Path
+
+from sphinx.util import logging
+
+LOGGER = logging.getLogger(__name__)
+VENDOR = "_vendor"
+LOCAL_MATHJAX = Path(VENDOR) / "mathjax" / "tex-chtml.js"
+
+
+def _choose_assets(app, config):
+    if (Path(app.confdir) / LOCAL_MATHJAX).exists():
+        return
+    LOGGER.info("offline_assets: _vendor is missing; MathJax and the widget manager come from CDNs")
+    config.html_static_path = [p for p in config.html_static_path if p != VENDOR]
+    config.mathjax_path = "https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-chtml.js"
+    config.nb_ipywidgets_js = {
+        "https://cdnjs.cloudflare.com/ajax/libs/require.js/2.3.4/require.min.js": {},
+        "https://cdn.jsdelivr.net/npm/@jupyter-widgets/html-manager@1.0.15/dist/embed-amd.js": {},
+    }
+
+
+def setup(app):
+    app.connect("config-inited", _choose_assets, priority=100)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
