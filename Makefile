@@ -40,7 +40,8 @@ book: $(STAMP) $(VENDOR)
 	$(VENV)/bin/jupyter-book build . -W --keep-going
 	@echo "Open _build/html/index.html"
 
-## test: library unit tests, then every notebook re-executed under nbval
+## test: library unit tests and doctests, the built pages in Chromium (skipped, saying
+## so, without a build or Chromium), then every notebook re-executed under nbval
 test: $(STAMP)
 	$(PY) -m pytest tests --doctest-modules lib/cubesat_thermal
 	@if ls notebooks/*.ipynb >/dev/null 2>&1; then \
@@ -59,7 +60,7 @@ bench: $(STAMP)
 lock:
 	@{ echo "# Exact versions for the book, the notebooks and the tests (Python 3.11)."; \
 	   echo "# Regenerate: make lock"; \
-	   $(PY) -m pip freeze --all | grep -v -E '^(pip|cubesat.thermal|-e )'; } > requirements.lock
+	   $(PY) -m pip freeze --all | grep -v -E '^(pip|cubesat.thermal|-e |# Editable)'; } > requirements.lock
 
 clean:
 	rm -rf _build .pytest_cache _vendor js/node_modules

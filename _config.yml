@@ -28,7 +28,7 @@ sphinx:
   extra_extensions:
     - sphinx_exercise
   local_extensions:
-    offline_assets: book/_ext
+    book_html: book/_ext
   config:
     html_static_path: [_vendor]
     mathjax_path: mathjax/tex-chtml.js
