@@ -19,19 +19,21 @@ $(STAMP): requirements.lock pyproject.toml
 # math and stored widgets render with no network. Installed from js/package-lock.json.
 VENDOR := _vendor/.stamp
 MATHJAX := js/node_modules/mathjax/es5
+# The widget manager finds its fonts at <data-jupyter-widgets-cdn>@jupyter-widgets/html-manager/dist/.
+WIDGETS := _vendor/@jupyter-widgets/html-manager/dist
 $(VENDOR): js/package.json js/package-lock.json
 	@if ! command -v npm >/dev/null 2>&1; then \
 	  echo "npm not found: the book will load MathJax and the widget manager from their CDNs"; exit 0; fi; \
 	set -e; \
 	npm ci --prefix js --no-audit --no-fund --loglevel=error; \
-	rm -rf _vendor; mkdir -p _vendor/mathjax _vendor/html-manager; \
+	rm -rf _vendor; mkdir -p _vendor/mathjax $(WIDGETS); \
 	cp -r $(MATHJAX)/tex-chtml.js $(MATHJAX)/input $(MATHJAX)/output $(MATHJAX)/ui $(MATHJAX)/a11y \
 	      $(MATHJAX)/sre $(MATHJAX)/adaptors _vendor/mathjax/; \
 	cp js/node_modules/@jupyter-widgets/html-manager/dist/embed-amd.js \
 	   js/node_modules/@jupyter-widgets/html-manager/dist/*.woff* \
 	   js/node_modules/@jupyter-widgets/html-manager/dist/*.ttf \
 	   js/node_modules/@jupyter-widgets/html-manager/dist/*.eot \
-	   js/node_modules/@jupyter-widgets/html-manager/dist/*.svg _vendor/html-manager/; \
+	   js/node_modules/@jupyter-widgets/html-manager/dist/*.svg $(WIDGETS)/; \
 	cp js/node_modules/requirejs/require.js _vendor/require.js; \
 	touch $@
 

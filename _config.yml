@@ -34,7 +34,7 @@ sphinx:
     mathjax_path: mathjax/tex-chtml.js
     nb_ipywidgets_js:
       require.js: {}
-      html-manager/embed-amd.js: {}
+      "@jupyter-widgets/html-manager/dist/embed-amd.js": {}
     bibtex_reference_style: author_year
     numfig: true
     math_numfig: true

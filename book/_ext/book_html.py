@@ -11,6 +11,13 @@ CDN defaults of Sphinx and myst-nb, so it still builds, and says so once.
    a console error.
 3. The theme gets an explicit default colour mode ("auto"), without which
    pydata-sphinx-theme logs "invalid theme mode" on a first visit.
+4. The widget manager typesets widget labels through MathJax 2's ``MathJax.Hub.Queue``;
+   with MathJax 3 that object is missing and each widget logs an error. A small shim
+   forwards those calls to MathJax 3's ``typesetPromise``.
+5. The widget manager is an AMD module that finds its fonts relative to where
+   RequireJS thinks the module lives: beside the page, by default. Pages that carry
+   widgets get a RequireJS configuration, before require.js loads, that maps the
+   module's folder to the copy in _static (a path relative to that page).
 """
 
 from pathlib import Path
@@ -40,19 +47,48 @@ def _theme_mode(app, config):
     config.html_context = context
 
 
-def _one_copy_of_each_script(app, pagename, templatename, context, doctree):
+WIDGET_MODULE_DIR = "@jupyter-widgets/html-manager/dist"
+
+
+def _scripts(app, pagename, templatename, context, doctree):
+    from sphinx.builders.html._assets import _JavaScript
+
     seen, unique = set(), []
     for script in context.get("script_files", []):
-        filename = getattr(script, "filename", script) or ""        # None and "" both mean inline
-        key = (str(filename), tuple(sorted((k, str(v)) for k, v in getattr(script, "attributes", {}).items())))
-        if key not in seen:
-            seen.add(key)
-            unique.append(script)
+        filename = str(getattr(script, "filename", script) or "")   # None and "" both mean inline
+        key = (filename, tuple(sorted((k, str(v)) for k, v in getattr(script, "attributes", {}).items())))
+        if key in seen:
+            continue
+        seen.add(key)
+        if filename.endswith("require.js") and any(WIDGET_MODULE_DIR in str(getattr(s, "filename", s) or "")
+                                                   for s in context["script_files"]):
+            where = context["pathto"](f"_static/{WIDGET_MODULE_DIR}", 1)
+            unique.append(_JavaScript("", body=f'var require = {{paths: {{"{WIDGET_MODULE_DIR}": "{where}"}}}};'))
+        unique.append(script)
     context["script_files"] = unique
 
 
+WIDGET_SHIMS = """
+document.addEventListener("DOMContentLoaded", function () {
+  if (window.MathJax && window.MathJax.typesetPromise && !window.MathJax.Hub) {
+    window.MathJax.Hub = {
+      Queue: function () {
+        var elements = [];
+        for (var i = 0; i < arguments.length; i++) {
+          var job = arguments[i];
+          if (Array.isArray(job) && job[0] === "Typeset" && job[2]) { elements.push(job[2]); }
+        }
+        return window.MathJax.typesetPromise(elements.length ? elements : undefined);
+      }
+    };
+  }
+});
+"""
+
+
 def setup(app):
+    app.add_js_file(None, body=WIDGET_SHIMS)
     app.connect("config-inited", _choose_assets, priority=100)
     app.connect("config-inited", _theme_mode, priority=900)
-    app.connect("html-page-context", _one_copy_of_each_script, priority=900)
+    app.connect("html-page-context", _scripts, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
