@@ -1,6 +1,9 @@
 format: jb-book
 root: book/intro
 parts:
+  - caption: Chapters
+    chapters:
+      - file: notebooks/01-single-node-model
   - caption: Back matter
     chapters:
       - file: book/errata

@@ -8,7 +8,8 @@
 """
 
 from .constants import ORBIT_RADIUS, HEAT_CAPACITY
-from .spacecraft import Face, Spacecraft, libertad2, average_absorptivity, average_emissivity, effective_area
+from .spacecraft import (Face, Spacecraft, libertad2, average_absorptivity, average_emissivity, effective_area,
+                         operating_range)
 from .orbit import CircularOrbit, in_eclipse, sun_direction_local
 from .viewfactors import earth_ir_view_factor, albedo_view_factor
 from .fluxes import HeatLoads, LoadFactors, heat_loads, load_factors
@@ -18,8 +19,19 @@ from .seasons import beta_angle
 __all__ = [
     "ORBIT_RADIUS", "HEAT_CAPACITY",
     "Face", "Spacecraft", "libertad2", "average_absorptivity", "average_emissivity", "effective_area",
+    "operating_range",
     "CircularOrbit", "in_eclipse", "sun_direction_local",
     "earth_ir_view_factor", "albedo_view_factor",
     "HeatLoads", "LoadFactors", "heat_loads", "load_factors",
     "julian_date", "solar_vector", "sun_mean_anomaly", "sun_right_ascension_declination", "beta_angle",
 ]
+
+
+def __getattr__(name):
+    """Load the presentation layers on first use (``ct.plots``, ``ct.widgets``), so that
+    ``import cubesat_thermal`` stays light for scripts and tests."""
+    if name in ("plots", "widgets", "thermal", "fourier", "units"):
+        import importlib
+
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -75,3 +75,16 @@ SECONDS_PER_DAY = 86400.0
 ZERO_CELSIUS = 273.15
 
 assert math.isclose(EARTH_IR, 213.0) and math.isclose(ALBEDO, 0.273)
+
+#: Operating temperature ranges of the subsystems, °C (the paper's Table 1): name ->
+#: (T_min, T_max). The single node must keep inside all of them at once.
+OPERATING_RANGES_CELSIUS = {
+    "Photographic camera": (0.0, 60.0),
+    "Batteries": (0.0, 85.0),
+    "ADCS": (-20.0, 85.0),
+    "OBC": (-40.0, 85.0),
+    "EPS": (-40.0, 85.0),
+    "VHF-UHF transceiver": (-40.0, 85.0),
+    "S-Band transceiver": (-40.0, 85.0),
+    "Solar panels": (-40.0, 150.0),
+}

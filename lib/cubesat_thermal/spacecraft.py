@@ -156,3 +156,18 @@ def libertad2(eps_u=k.BARE_EMISSIVITY, alpha_u=k.BARE_ABSORPTIVITY, cell_fractio
             has_cells=cells,
         ))
     return Spacecraft(tuple(faces))
+
+
+def operating_range(ranges=None):
+    """The temperature range, K, acceptable to every subsystem at once: the largest
+    minimum and the smallest maximum of the paper's Table 1 (0 °C to 60 °C for
+    Libertad 2, set by the camera and the batteries). ``ranges`` maps names to
+    (T_min, T_max) in °C; the default is ``constants.OPERATING_RANGES_CELSIUS``."""
+    ranges = k.OPERATING_RANGES_CELSIUS if ranges is None else ranges
+    if not ranges:
+        raise ValueError("ranges must name at least one subsystem, got an empty mapping")
+    low = max(lo for lo, _ in ranges.values())
+    high = min(hi for _, hi in ranges.values())
+    if low > high:
+        raise ValueError(f"ranges do not overlap: the largest minimum {low:g} °C is above the smallest maximum {high:g} °C")
+    return low + k.ZERO_CELSIUS, high + k.ZERO_CELSIUS

@@ -1,3 +1,287 @@
-"""Figures of chapter: orbit_geometry (filled in with the chapter)."""
+"""Figures of chapter 01, the single-node model: the orbit, the attitude and the solar
+vector (the paper's Figs 2 and 3), and how the eclipse and the period change with altitude.
 
-__all__ = []
+>>> import cubesat_thermal as ct
+>>> from cubesat_thermal.plots import orbit_summary
+>>> s = orbit_summary(ct.ORBIT_RADIUS)
+>>> round(s["eclipse_duration"] / 60, 1), round(s["period"] / 60, 1)
+(35.2, 99.4)
+
+Geometry of the special case the paper starts from: a polar orbit in the û1–û3 plane
+of the geocentric equatorial frame, the Sun along ŝ = û1, the true anomaly ν measured
+from û1, so the satellite sits at r = R (cos ν û1 + sin ν û3). In velocity-nadir
+attitude its body axes are ê1 = r/R (zenith), ê3 = −sin ν û1 + cos ν û3 (velocity) and
+ê2 = ê3 × ê1 = û2 (the library's local frame has y = orbit normal = −û2, so ê2 = −y).
+"""
+
+import numpy as np
+from matplotlib.patches import Circle
+
+from .. import constants as k
+from ..orbit import CircularOrbit
+from ..units import altitude_km, minutes
+from .style import ECLIPSE_COLOR, SQUARE, TALL, new_figure
+
+__all__ = ["orbit_summary", "altitude_table_rows", "orbit_frame_figure", "eclipse_figure",
+           "altitude_figure"]
+
+EARTH_COLOR = "#9cc3e6"
+ORBIT_COLOR = "#222222"
+SUN_COLOR = "#d98c00"
+BODY_COLOR = "#b23a48"
+SHADOW_COLOR = "0.45"          # the eclipse zone, darker than the plots' eclipse band
+
+
+def orbit_summary(radius):
+    """The numbers chapter 01 prints for a circular orbit of radius R (m), at β = 0.
+
+    Returns a dict (SI): ``radius``, ``altitude`` (m), ``xi`` (ξ, Eq 4, rad),
+    ``omega`` (ω, Eq 9, rad/s), ``period`` (P, Eq 10, s), ``eclipse_fraction`` (2ξ/2π)
+    and ``eclipse_duration`` (2ξ/ω from ν = ωt, Eq 8, s). All orbit physics comes from
+    :class:`~cubesat_thermal.orbit.CircularOrbit`, which rejects R ≤ R_E.
+    """
+    orbit = CircularOrbit(radius)
+    xi = orbit.eclipse_half_angle
+    return {
+        "radius": float(orbit.radius),
+        "altitude": float(orbit.altitude),
+        "xi": xi,
+        "omega": orbit.mean_motion,
+        "period": orbit.period,
+        "eclipse_fraction": 2.0 * xi / (2.0 * np.pi),
+        "eclipse_duration": 2.0 * xi / orbit.mean_motion,
+    }
+
+
+def altitude_table_rows(radii):
+    """Rows (altitude km, ξ °, P min, eclipse fraction %, eclipse min, sunlit min) for
+    the orbit radii ``radii`` (m), for a printed table."""
+    rows = []
+    for radius in np.atleast_1d(radii):
+        s = orbit_summary(radius)
+        rows.append((altitude_km(s["radius"]), np.degrees(s["xi"]), minutes(s["period"]),
+                     100.0 * s["eclipse_fraction"], minutes(s["eclipse_duration"]),
+                     minutes(s["period"] - s["eclipse_duration"])))
+    return rows
+
+
+# ---------------------------------------------------------------------------------
+# Fig 2: the geocentric equatorial frame, the orbit and the attitude, in 3-D.
+
+def _box_faces(centre, e1, e2, e3, half):
+    """Six quadrilaterals of a box with axes e1, e2, e3 and half sizes ``half``."""
+    axes = (np.asarray(e1), np.asarray(e2), np.asarray(e3))
+    faces = []
+    for axis in range(3):
+        a, b = [i for i in range(3) if i != axis]
+        for sign in (-1, 1):
+            corners = []
+            for s1, s2 in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+                corners.append(centre + sign * half[axis] * axes[axis] + s1 * half[a] * axes[a]
+                               + s2 * half[b] * axes[b])
+            faces.append(corners)
+    return faces
+
+
+def orbit_frame_figure(radius=k.ORBIT_RADIUS, true_anomaly=np.radians(50.0), view=(18, -58)):
+    """The paper's Fig 2: Earth, the polar orbit of radius R (m) in the û1–û3 plane, the
+    frame {û1, û2, û3} with ŝ = û1 toward the Sun, and the satellite at true anomaly ν
+    (rad) in velocity-nadir attitude with its body axes ê1 (zenith), ê2, ê3 (velocity).
+
+    Earth and orbit are to scale, in thousands of km; the satellite (a 3U box) and its
+    axes are enlarged to be seen.
+    """
+    import matplotlib.pyplot as plt
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    scale = 1e6                                   # plot unit: 1000 km
+    re, r = k.EARTH_RADIUS / scale, radius / scale
+    fig = plt.figure(figsize=(6.4, 5.6), layout="constrained")
+    ax = fig.add_subplot(projection="3d", computed_zorder=False)
+
+    # Earth: a shaded sphere, its equator and the prime meridian plane's trace.
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 48), np.linspace(0, np.pi, 24))
+    ax.plot_surface(re * np.cos(u) * np.sin(v), re * np.sin(u) * np.sin(v), re * np.cos(v),
+                    color=EARTH_COLOR, alpha=0.45, linewidth=0, shade=False, zorder=1)
+    t = np.linspace(0, 2 * np.pi, 200)
+    ax.plot(re * np.cos(t), re * np.sin(t), 0 * t, color="#3a78c2", lw=0.8, zorder=2, label="equator")
+
+    # The orbit: a circle of radius R in the û1–û3 plane (y = 0).
+    ax.plot(r * np.cos(t), 0 * t, r * np.sin(t), color=ORBIT_COLOR, lw=1.6, zorder=3, label="orbit")
+
+    # Frame {û1, û2, û3} from Earth's centre, drawn out past the orbit.
+    length = 1.45 * r
+    for vec, name in ((np.array([1.0, 0, 0]), r"$\hat{u}_1 = \hat{s}$"), (np.array([0, 1.0, 0]), r"$\hat{u}_2$"),
+                      (np.array([0, 0, 1.0]), r"$\hat{u}_3$ (north)")):
+        ax.quiver(0, 0, 0, *(length * vec), color="k", lw=1.2, arrow_length_ratio=0.06, zorder=4)
+        ax.text(*(1.1 * length * vec), name, fontsize=11, ha="center", va="top", zorder=6)
+
+    # The Sun's direction: parallel rays arriving from +û1.
+    for z0 in (-0.7 * r, 0.7 * r):
+        ax.quiver(1.3 * r, 0, z0, -0.4 * r, 0, 0, color=SUN_COLOR, lw=1.4, arrow_length_ratio=0.25, zorder=4)
+    ax.text(1.15 * r, 0, -0.85 * r, "sunlight", color=SUN_COLOR, fontsize=9, ha="center", va="center", zorder=6)
+
+    # The satellite at ν, velocity-nadir attitude.
+    nu = float(true_anomaly)
+    e1 = np.array([np.cos(nu), 0.0, np.sin(nu)])        # zenith
+    e3 = np.array([-np.sin(nu), 0.0, np.cos(nu)])       # velocity
+    e2 = np.cross(e3, e1)                               # = û2
+    centre = r * e1
+    half = np.array([0.22, 0.22, 0.6]) * re / 6.378      # the 3U box, enlarged
+    ax.add_collection3d(Poly3DCollection(_box_faces(centre, e1, e2, e3, half), facecolor="0.75",
+                                         edgecolor="k", linewidth=0.6, zorder=7))
+    arrow = 0.5 * r
+    for vec, name in ((e1, r"$\hat{e}_1$"), (e2, r"$\hat{e}_2$"), (e3, r"$\hat{e}_3$")):
+        ax.quiver(*centre, *(arrow * vec), color=BODY_COLOR, lw=1.4, arrow_length_ratio=0.18, zorder=8)
+        ax.text(*(centre + 1.2 * arrow * vec), name, color=BODY_COLOR, fontsize=11, ha="center",
+                va="center", zorder=9)
+    ax.plot([0, centre[0]], [0, 0], [0, centre[2]], color="0.4", lw=0.7, ls="--", zorder=3)
+
+    lim = 1.3 * r
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_zlim(-lim, lim)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlabel(r"$X$ along $\hat{u}_1$ (1000 km)")
+    ax.set_ylabel(r"$Y$ along $\hat{u}_2$ (1000 km)")
+    ax.set_zlabel(r"$Z$ along $\hat{u}_3$ (1000 km)")
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_pane_color((1, 1, 1, 0))
+    ticks = np.arange(-8, 9, 4)
+    ax.set_xticks(ticks)
+    ax.set_yticks(ticks)
+    ax.set_zticks(ticks)
+    ax.view_init(elev=view[0], azim=view[1])
+    ax.legend(loc="upper left")
+    return fig
+
+
+# ---------------------------------------------------------------------------------
+# Fig 3: the orbit seen from −û2, with the eclipse zone.
+
+def _angle_arc(ax, start, stop, radius, label, color, label_radius=None, **text_kw):
+    t = np.linspace(start, stop, 60)
+    ax.plot(radius * np.cos(t), radius * np.sin(t), color=color, lw=1.1, zorder=6)
+    mid = 0.5 * (start + stop)
+    lr = label_radius if label_radius is not None else 1.18 * radius
+    ax.text(lr * np.cos(mid), lr * np.sin(mid), label, color=color, fontsize=12, ha="center",
+            va="center", zorder=7, **text_kw)
+
+
+def _body_axes(ax, nu, radius, length, label=True):
+    """ê1 (zenith) and ê3 (velocity) at true anomaly ν; ê2 = û2 points into the page."""
+    p = radius * np.array([np.cos(nu), np.sin(nu)])
+    e1 = np.array([np.cos(nu), np.sin(nu)])
+    e3 = np.array([-np.sin(nu), np.cos(nu)])
+    for vec, name in ((e1, r"$\hat{e}_1$"), (e3, r"$\hat{e}_3$")):
+        ax.annotate("", xy=p + length * vec, xytext=p, zorder=9,
+                    arrowprops={"arrowstyle": "-|>", "color": BODY_COLOR, "lw": 1.4, "mutation_scale": 12})
+        if label:
+            q = p + 1.28 * length * vec
+            ax.text(q[0], q[1], name, color=BODY_COLOR, fontsize=11, ha="center", va="center", zorder=9)
+    # ê2 = û2 points away from a reader who looks from −û2: a tail (⊗).
+    ax.plot(*p, marker="o", ms=9, mfc="white", mec=BODY_COLOR, zorder=10)
+    ax.plot(*p, marker="x", ms=5, mec=BODY_COLOR, mew=1.2, zorder=11)
+
+
+def eclipse_figure(radius=k.ORBIT_RADIUS, true_anomaly=None, frames_at=np.radians([150.0, 290.0])):
+    """The paper's Fig 3: the orbit of radius R (m) seen from −û2 (û1 to the right, û3 up,
+    the satellite moving counter-clockwise), to scale. Earth, the eclipse zone (Earth's
+    shadow, a band of half-width R_E behind it), the eclipse arc of half-angle ξ (Eq 4)
+    about ν = 180°, sunlight arriving along −ŝ = −û1, the true anomaly ν measured from û1
+    to the satellite, and the velocity-nadir axes ê1, ê3 at the satellite and at the
+    true anomalies ``frames_at`` (rad). ``true_anomaly`` (rad) places the satellite;
+    None puts it at ν = 40°. Axes in thousands of km.
+    """
+    s = orbit_summary(radius)
+    nu_sat = np.radians(40.0) if true_anomaly is None else float(true_anomaly)
+    scale = 1e6                                         # plot unit: 1000 km
+    re, r, xi = k.EARTH_RADIUS / scale, s["radius"] / scale, s["xi"]
+    lim = 1.42 * r
+    fig, ax = new_figure(SQUARE)
+    ax.grid(False)
+
+    # Eclipse zone: Earth's cylindrical shadow behind it (parallel sunlight).
+    ax.fill_between([-lim, 0.0], -re, re, color=SHADOW_COLOR, alpha=0.55, lw=0, zorder=1,
+                    label="eclipse zone")
+    earth = Circle((0, 0), re, facecolor=EARTH_COLOR, edgecolor="#3a78c2", lw=1.0, zorder=2, label="Earth")
+    ax.add_patch(earth)
+
+    # Orbit, with the eclipsed arc 180° − ξ ≤ ν ≤ 180° + ξ drawn heavier.
+    t = np.linspace(0, 2 * np.pi, 721)
+    ax.plot(r * np.cos(t), r * np.sin(t), color=ORBIT_COLOR, lw=1.3, zorder=3, label="orbit")
+    te = np.linspace(np.pi - xi, np.pi + xi, 241)
+    ax.plot(r * np.cos(te), r * np.sin(te), color="k", lw=3.2, zorder=4, label=r"eclipse arc $2\xi$")
+
+    # Frame axes û1 (right) and û3 (up); û2 points into the page.
+    for vec, name, ha, va in (((1, 0), r"$\hat{u}_1$", "left", "center"), ((0, 1), r"$\hat{u}_3$", "center", "bottom")):
+        tip = 1.25 * r * np.array(vec)
+        ax.annotate("", xy=tip, xytext=(0, 0), zorder=5,
+                    arrowprops={"arrowstyle": "-|>", "color": "k", "lw": 0.9, "mutation_scale": 12})
+        ax.text(*(tip + 0.03 * r * np.array(vec)), name, fontsize=12, ha=ha, va=va, zorder=5)
+    ax.plot([-1.3 * r, 0], [0, 0], color="k", lw=0.6, ls=":", zorder=5)
+    ax.text(0.05 * r, -0.08 * r, r"$\hat{u}_2$ into the page", fontsize=8, ha="left", va="top", zorder=5)
+
+    # ξ: from −û1 to the shadow's edges on the orbit, where R sin ξ = R_E.
+    for sign in (1, -1):
+        edge = np.pi - sign * xi
+        ax.plot([0, r * np.cos(edge)], [0, r * np.sin(edge)], color="k", lw=0.8, ls="--", zorder=5)
+        lo, hi = sorted((np.pi, edge))
+        _angle_arc(ax, lo, hi, 0.42 * r, r"$\xi$", "k", label_radius=0.52 * r,
+                   bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.8})
+
+    # Sunlight from the Sun at +û1: parallel rays travelling along −û1.
+    for z0 in np.linspace(-0.6 * r, 0.6 * r, 5):
+        ax.annotate("", xy=(1.05 * r, z0), xytext=(1.4 * r, z0), zorder=5,
+                    arrowprops={"arrowstyle": "-|>", "color": SUN_COLOR, "lw": 1.2, "mutation_scale": 10})
+    ax.text(1.4 * r, -0.68 * r, "to the Sun\n" + r"$\hat{s} = \hat{u}_1$", color=SUN_COLOR, fontsize=9,
+            ha="right", va="top", zorder=5)
+
+    # True anomaly ν from û1 to the satellite, and the body axes at a few points.
+    p = r * np.array([np.cos(nu_sat), np.sin(nu_sat)])
+    ax.plot([0, p[0]], [0, p[1]], color=BODY_COLOR, lw=0.9, zorder=5)
+    _angle_arc(ax, 0.0, nu_sat % (2 * np.pi), 0.3 * r, r"$\nu$", BODY_COLOR, label_radius=0.4 * r)
+    arrow = 0.2 * r
+    _body_axes(ax, nu_sat, r, arrow)
+    for nu in np.atleast_1d(frames_at):
+        _body_axes(ax, nu, r, arrow, label=False)
+
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_aspect("equal")
+    ax.set_xlabel(r"$X$ along $\hat{u}_1$ (1000 km)")
+    ax.set_ylabel(r"$Z$ along $\hat{u}_3$ (1000 km)")
+    ax.set_title(rf"$R$ = {s['radius'] / 1e3:.0f} km, $\xi$ = {np.degrees(xi):.1f}°, "
+                 rf"eclipse {minutes(s['eclipse_duration']):.1f} of {minutes(s['period']):.1f} min")
+    ax.legend(loc="lower left", fontsize=7, frameon=True, framealpha=0.9)
+    return fig
+
+
+# ---------------------------------------------------------------------------------
+# Not in the paper: ξ, P and the eclipse duration against altitude.
+
+def altitude_figure(altitudes=np.linspace(200e3, 2000e3, 181), band=(600e3, 900e3), mark=k.ORBIT_RADIUS):
+    """ξ (Eq 4), P (Eq 10) and the β = 0 eclipse duration 2ξ/ω against the orbit's
+    altitude (m, above R_E), with the paper's 600–900 km range shaded and the orbit of
+    radius ``mark`` (m) marked."""
+    import matplotlib.pyplot as plt
+
+    altitudes = np.asarray(altitudes, dtype=float)
+    rows = altitude_table_rows(k.EARTH_RADIUS + altitudes)
+    h, xi, period, _, eclipse, _ = (np.array(c) for c in zip(*rows))
+    m = orbit_summary(mark)
+    fig, axes = new_figure(TALL, nrows=3, sharex=True)
+    series = ((xi, r"$\xi$ (°)", np.degrees(m["xi"])),
+              (period, r"$P$ (min)", minutes(m["period"])),
+              (eclipse, "eclipse at β = 0 (min)", minutes(m["eclipse_duration"])))
+    for ax, (y, label, at_mark) in zip(axes, series):
+        ax.axvspan(band[0] / 1e3, band[1] / 1e3, color=ECLIPSE_COLOR, lw=0, zorder=0,
+                   label="paper's range 600–900 km")
+        ax.plot(h, y, color=ORBIT_COLOR, lw=1.5)
+        ax.plot(altitude_km(m["radius"]), at_mark, "o", color=BODY_COLOR, zorder=5,
+                label=f"R = {m['radius'] / 1e3:.0f} km ({altitude_km(m['radius']):.0f} km up)")
+        ax.set_ylabel(label)
+    axes[0].legend(loc="upper right")
+    axes[-1].set_xlabel("orbit altitude above $R_E$ (km)")
+    axes[-1].set_xlim(h[0], h[-1])
+    return fig

@@ -52,10 +52,8 @@ def spacecraft_figure(spacecraft, views=((24, -55), (-24, 125))):
     cell faces carrying six hexagonal cells, the camera opening on the bottom face, and
     the body axes e1 (away from Earth), e2 and e3 (along the velocity) beside the box."""
     import matplotlib.pyplot as plt
-    from .style import STYLE
 
-    with plt.rc_context(STYLE):
-        fig = plt.figure(figsize=(8.0, 3.8), layout="constrained")
+    fig = plt.figure(figsize=(8.0, 3.8), layout="constrained")
     for column, (elevation, azimuth) in enumerate(views, start=1):
         ax = fig.add_subplot(1, len(views), column, projection="3d", computed_zorder=False)
         el, az = np.radians(elevation), np.radians(azimuth)

@@ -19,25 +19,37 @@ FACE_COLORS = {"front": "#4e79a7", "bottom": "#f28e2b", "left": "#59a14f", "top"
                "right": "#b07aa1", "rear": "#76b7b2"}
 
 ECLIPSE_COLOR = "0.85"
+
+#: rcParams of the book's look, for figures that build their axes by hand. Prefer
+#: new_figure / style_axes, which do not touch global state.
 STYLE = {
     "axes.grid": True,
     "grid.alpha": 0.35,
     "axes.spines.top": False,
     "axes.spines.right": False,
-    "font.size": 10,
-    "axes.titlesize": 10,
-    "legend.fontsize": 8,
     "legend.frameon": False,
-    "figure.dpi": 100,
-    "savefig.dpi": 100,
 }
 
 
-def new_figure(size=WIDE, **subplot_kw):
-    """A figure and axes in the book's style."""
-    with plt.rc_context(STYLE):
-        fig, ax = plt.subplots(figsize=size, layout="constrained", **subplot_kw)
-    return fig, ax
+def style_axes(ax):
+    """The book's look on one axes: a light grid, no top and right spines. Applied per
+    axes (not through rcParams, which would change every later figure of the session)."""
+    if getattr(ax, "name", "") == "3d":
+        return ax
+    ax.grid(True, alpha=0.35)
+    ax.spines[["top", "right"]].set_visible(False)
+    return ax
+
+
+def new_figure(size=WIDE, nrows=1, ncols=1, **subplot_kw):
+    """A pyplot figure and its axes in the book's style, laid out with constrained layout.
+
+    In a notebook the figure shows when the cell ends (end the line with ``;``); pass it
+    to ``plt.close`` when it should not."""
+    fig, axes = plt.subplots(nrows, ncols, figsize=size, layout="constrained", **subplot_kw)
+    for ax in np.atleast_1d(axes).ravel():
+        style_axes(ax)
+    return fig, axes
 
 
 def degree_axis(ax, axis="x", label=r"true anomaly $\nu$ (°)", start=0, stop=360, step=45):
