@@ -41,7 +41,20 @@ sphinx:
     math_eqref_format: "Eq. {number}"
     nb_merge_streams: true
 
+# Set the repository's public address here once it has one; the launch buttons
+# (Binder, JupyterHub) switch on with binderhub_url / jupyterhub_url below.
+repository:
+  url: ""
+  path_to_book: ""
+  branch: main
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: ""
+  jupyterhub_url: ""
+
 html:
+  use_download_button: true
   use_repository_button: false
   use_issues_button: false
   home_page_in_navbar: true

@@ -1,6 +1,10 @@
 format: jb-book
 root: book/intro
 parts:
+  - caption: Getting started
+    chapters:
+      - file: book/how-to-use
+      - file: book/notation
   - caption: Chapters
     chapters:
       - file: notebooks/01-single-node-model
