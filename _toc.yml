@@ -8,6 +8,8 @@ parts:
   - caption: Chapters
     chapters:
       - file: notebooks/01-single-node-model
+      - file: notebooks/02-direct-solar
+      - file: notebooks/04-albedo
   - caption: Back matter
     chapters:
       - file: book/errata

@@ -1,3 +1,270 @@
-"""Figures of chapter: albedo (filled in with the chapter)."""
+"""Figures of chapter 04, reflected sunlight: the integration region of the albedo view
+factor (Fig 6), F̃_2E(ν) (Fig 7), Q_S with Q_alb (Fig 4, solid and dashed), and, beyond
+the paper, the albedo view factor of every face and Q_alb(ν) for β ≠ 0.
 
-__all__ = []
+>>> import numpy as np
+>>> from cubesat_thermal.plots.albedo import lit_regime, terminator_azimuth
+>>> lit_regime(np.radians(30.0), 7110e3), lit_regime(np.radians(80.0), 7110e3)
+('fully lit', 'partly lit')
+>>> round(float(np.degrees(terminator_azimuth(np.radians(20.0), np.radians(80.0)))), 1)
+119.0
+
+Angles on the Earth are those of the paper's Eq 24: θ the polar angle about the
+satellite's zenith ê'3, φ the azimuth measured from ê'1, the horizontal direction toward
+the Sun at β = 0 (ê'1 = −x, against the velocity; ê'2 = −y in the library's local
+frame). The region drawings are presentation only; the view factors come from
+:func:`cubesat_thermal.albedo_view_factor`.
+"""
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ..fluxes import face_normals_local, heat_loads
+from ..orbit import CircularOrbit, sun_direction_local
+from ..spacecraft import libertad2
+from ..viewfactors import albedo_view_factor
+from .style import (FACE_COLORS, SOURCE_COLORS, SOURCE_LABELS, STYLE, WIDE,
+                    degree_axis, new_figure, shade_eclipse)
+
+__all__ = [
+    "cap_half_angle", "sun_zenith_azimuth", "lit_regime", "terminator_azimuth", "eclipse_arc_deg",
+    "draw_integration_region", "integration_region_figure", "albedo_view_factor_figure",
+    "solar_and_albedo_figure", "albedo_faces_figure", "albedo_beta_figure",
+]
+
+#: Shades of Fig 6: the integrated (lit) part of the cap and the excluded (dark) part.
+LIT_GREY = "0.85"
+DARK_GREY = "0.45"
+BOTTOM = np.array([0.0, 0.0, -1.0])
+
+
+def cap_half_angle(radius):
+    """θ_M = acos(R_E / R) = π/2 − ξ, rad: the angular radius of the visible cap."""
+    return np.pi / 2 - CircularOrbit(radius).eclipse_half_angle
+
+
+def sun_zenith_azimuth(true_anomaly, beta=0.0):
+    """The Sun's zenith angle ζ and azimuth φ_s (rad) in the paper's rotating frame
+    {ê'1, ê'2, ê'3}, for one true anomaly ν and β (rad). At β = 0 and 0 ≤ ν ≤ π this is
+    ζ = ν, φ_s = 0, i.e. Eq 23: ŝ = sin ν ê'1 + cos ν ê'3."""
+    s = sun_direction_local(beta, [true_anomaly])[0]
+    e1, e2, e3 = -s[0], -s[1], s[2]
+    zeta = float(np.arccos(np.clip(e3, -1.0, 1.0)))
+    azimuth = float(np.arctan2(e2, e1)) if np.hypot(e1, e2) > 1e-15 else 0.0
+    return zeta, azimuth
+
+
+def lit_regime(sun_zenith, radius):
+    """'fully lit', 'partly lit' or 'dark': how much of the visible cap the Sun lights,
+    for a Sun at zenith angle ζ (rad) seen from an orbit of radius R (m)."""
+    theta_m = cap_half_angle(radius)
+    if sun_zenith <= np.pi / 2 - theta_m:
+        return "fully lit"
+    if sun_zenith >= np.pi / 2 + theta_m:
+        return "dark"
+    return "partly lit"
+
+
+def terminator_azimuth(theta, sun_zenith):
+    """φ_a(θ) = acos(−cot ζ cot θ), rad (the paper's Fig 6 with ζ = ν): on the ring θ the
+    lit arc is |φ − φ_s| ≤ φ_a; φ_a = π on a ring wholly lit, 0 on one wholly dark."""
+    theta = np.asarray(theta, dtype=float)
+    c, s = np.cos(sun_zenith), np.sin(sun_zenith)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        arg = np.where(np.sin(theta) * s > 0, -c * np.cos(theta) / (np.sin(theta) * s), np.where(
+            np.cos(theta) * c >= 0, -np.inf, np.inf))
+    return np.arccos(np.clip(arg, -1.0, 1.0))
+
+
+def eclipse_arc_deg(beta, radius):
+    """(start, stop) of the eclipse in degrees of ν, or None for |β| ≥ ξ: the arc where
+    cos β cos ν < −cos ξ (see :func:`cubesat_thermal.in_eclipse`)."""
+    ratio = np.cos(CircularOrbit(radius).eclipse_half_angle) / np.cos(beta)
+    if ratio >= 1.0:
+        return None
+    half = np.degrees(np.arccos(ratio))
+    return 180.0 - half, 180.0 + half
+
+
+def _regime_edges_deg(radius):
+    """ν (deg) where the cap turns partly lit, dark, partly lit, fully lit at β = 0."""
+    t = np.degrees(cap_half_angle(radius))
+    return 90.0 - t, 90.0 + t, 270.0 - t, 270.0 + t
+
+
+def draw_integration_region(ax, true_anomaly, radius, beta=0.0, polar=False, legend=True):
+    """Shade the region of Eq 24 on ``ax``: the cap θ ≤ θ_M lit (light grey, integrated)
+    and the part the night side invades (dark grey, excluded), bounded by the terminator
+    curves φ_a(θ) and φ_b(θ) = 2π − φ_a(θ) (about the Sun's azimuth φ_s). In the (θ, φ)
+    plane (degrees) by default; on a polar axes (angle φ, radius θ) with ``polar``."""
+    theta_m = cap_half_angle(radius)
+    zeta, phi_s = sun_zenith_azimuth(true_anomaly, beta)
+    edge = abs(np.pi / 2 - zeta)
+    theta = np.unique(np.concatenate([np.linspace(0.0, theta_m, 400), [min(edge, theta_m)]]))
+    phi_a = terminator_azimuth(theta, zeta)
+    # Dark arc on each ring: φ_s + φ_a … φ_s + 2π − φ_a, drawn with its copies ±2π so a
+    # dark region that wraps through φ = 0 shows on both edges of the [0, 2π] strip.
+    lower, upper = phi_s + phi_a, phi_s + 2 * np.pi - phi_a
+    dark = phi_a < np.pi
+    regime = lit_regime(zeta, radius)
+    td = np.degrees(theta)
+    if polar:
+        ring = np.linspace(0, 2 * np.pi, 361)
+        ax.fill(ring, np.full_like(ring, np.degrees(theta_m)), color=LIT_GREY, lw=0, label="lit: integrated")
+    else:
+        ax.fill_between([0, np.degrees(theta_m)], 0, 360, color=LIT_GREY, lw=0, label="lit: integrated")
+    shown_dark = False
+    if np.any(dark):
+        if polar:
+            # One polygon: up one terminator branch, along the rim, down the other.
+            t, lo, hi = td[dark], lower[dark], upper[dark]
+            rim = np.linspace(lo[-1], hi[-1], 200)
+            angles = np.concatenate([lo, rim, hi[::-1]])
+            radii = np.concatenate([t, np.full_like(rim, np.degrees(theta_m)), t[::-1]])
+            ax.fill(angles, radii, color=DARK_GREY, lw=0, label="dark: excluded")
+            cut = phi_a[dark] > 0                 # rings the terminator crosses
+            ax.plot(lo[cut], t[cut], color="k", lw=1.0)
+            ax.plot(hi[cut], t[cut], color="k", lw=1.0, ls="--")
+        else:
+            cut = dark & (phi_a > 0)                  # rings the terminator crosses
+            for shift in (-2 * np.pi, 0.0, 2 * np.pi):
+                ax.fill_between(td, np.degrees(lower + shift), np.degrees(upper + shift), where=dark,
+                                color=DARK_GREY, lw=0, label=None if shown_dark else "dark: excluded")
+                shown_dark = True
+                if np.any(cut):
+                    ax.plot(td[cut], np.degrees(lower + shift)[cut], color="k", lw=1.0,
+                            label=r"$\varphi_a(\theta)$" if shift == 0 else None)
+                    ax.plot(td[cut], np.degrees(upper + shift)[cut], color="k", lw=1.0, ls="--",
+                            label=r"$\varphi_b(\theta) = 2\pi - \varphi_a(\theta)$" if shift == 0 else None)
+    if polar:
+        ax.set_ylim(0, np.degrees(theta_m))
+        ax.set_theta_zero_location("E")
+        ax.set_xticks(np.radians(np.arange(0, 360, 45)))
+        ax.set_xticklabels([f"{d}°" for d in range(0, 360, 45)])
+        ax.set_yticks(np.arange(0, np.degrees(theta_m), 10.0))
+        ax.set_yticklabels([f"{d:.0f}°" for d in np.arange(0, np.degrees(theta_m), 10.0)], fontsize=7)
+        ax.set_rlabel_position(100)
+        ax.set_title(r"cap seen from above: angle $\varphi$, radius $\theta$", fontsize=9, pad=10)
+    else:
+        ax.set_xlim(0, np.degrees(theta_m))
+        ax.set_ylim(0, 360)
+        ax.set_yticks(np.arange(0, 361, 90))
+        ax.set_xlabel(r"polar angle $\theta$ from the zenith (°)")
+        ax.set_ylabel(r"azimuth $\varphi$ from $\hat{e}'_1$ (°)")
+        if 0 < edge < theta_m and regime == "partly lit":
+            if beta == 0:
+                nu = np.mod(true_anomaly, 2 * np.pi)
+                name = {0: r"\pi/2 - \nu", 1: r"\nu - \pi/2", 2: r"3\pi/2 - \nu", 3: r"\nu - 3\pi/2"}[
+                    min(int(nu // (np.pi / 2)), 3)]
+            else:
+                name = r"|\pi/2 - \zeta|"
+            ax.axvline(np.degrees(edge), color="k", lw=0.6, ls=":")
+            right = edge > theta_m / 2
+            ax.annotate(rf"$\theta = {name}$", (np.degrees(edge), 8), xytext=(-3 if right else 3, 0),
+                        textcoords="offset points", fontsize=8, ha="right" if right else "left")
+        if legend:
+            ax.legend(loc="upper left", fontsize=7, frameon=True, framealpha=0.9)
+    return regime
+
+
+def integration_region_figure(true_anomaly, radius, beta=0.0):
+    """Fig 6: the region of integration of Eq 24 for ν (rad) at orbit radius R (m), in
+    the (θ, φ) plane as in the paper, and beside it the same cap seen from above."""
+    fig = plt.figure(figsize=(8.0, 3.9), layout="constrained")
+    grid = fig.add_gridspec(1, 2, width_ratios=[1.5, 1.0])
+    flat = fig.add_subplot(grid[0])
+    sky = fig.add_subplot(grid[1], projection="polar")
+    regime = draw_integration_region(flat, true_anomaly, radius, beta)
+    draw_integration_region(sky, true_anomaly, radius, beta, polar=True)
+    beta_text = "" if beta == 0 else rf", $\beta$ = {np.degrees(beta):.0f}°"
+    flat.set_title(rf"$\nu$ = {np.degrees(true_anomaly):.0f}°{beta_text}, "
+                   rf"$\theta_M$ = {np.degrees(cap_half_angle(radius)):.1f}°: cap {regime}")
+    return fig
+
+
+def albedo_view_factor_figure(radius, step_deg=0.5):
+    """Fig 7: the bottom face's albedo view factor F̃_2E(ν) at β = 0 over one orbit, with
+    the three regimes of the cap marked and the fully lit law F̃_2E(0) cos ν beside it."""
+    nu_deg = np.arange(0.0, 360.0 + step_deg / 2, step_deg)
+    nu = np.radians(nu_deg)
+    f = albedo_view_factor(BOTTOM, sun_direction_local(0.0, nu), radius)
+    f0 = float(albedo_view_factor(BOTTOM, [0.0, 0.0, 1.0], radius))
+    a, b, c, d = _regime_edges_deg(radius)
+    fig, ax = new_figure(WIDE)
+    for lo, hi in ((a, b), (c, d)):
+        ax.axvspan(lo, hi, color=LIT_GREY, lw=0, zorder=0)
+    ax.axvspan(b, c, color="0.7", lw=0, zorder=0)
+    ax.plot(nu_deg, f, color=FACE_COLORS["bottom"], lw=2.0, label=r"$\tilde F_{2E}(\nu)$ (Eq 24)")
+    ax.plot(nu_deg, f0 * np.cos(nu), color="k", lw=0.9, ls="--",
+            label=rf"$\tilde F_{{2E}}(0)\cos\nu$, $\tilde F_{{2E}}(0)$ = {f0:.4f}")
+    for edge in (a, b, c, d):
+        ax.axvline(edge, color="k", lw=0.5, ls=":")
+    for x, y, text in (((0 + a) / 2, 0.08, "cap\nfully lit"), ((a + b) / 2, 0.62, "cap\npartly lit"),
+                       (180, 0.72, "cap dark\n(= eclipse)"), ((c + d) / 2, 0.62, "cap\npartly lit"),
+                       ((d + 360) / 2, 0.08, "cap\nfully lit")):
+        ax.text(x, y * f0, text, ha="center", va="bottom", fontsize=8)
+    degree_axis(ax)
+    ax.set_ylim(-0.1 * f0, 1.05 * f0)
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_ylabel(r"albedo view factor $\tilde F_{2E}$ (–)")
+    ax.legend(loc="center", bbox_to_anchor=(0.5, 0.42))
+    return fig
+
+
+def solar_and_albedo_figure(loads, radius, beta=0.0):
+    """Fig 4: total direct solar heat Q_S(ν) (solid) and total albedo heat Q_alb(ν)
+    (dashed), W, from a :class:`~cubesat_thermal.HeatLoads` along the orbit of radius R
+    at angle β (the paper's β = 0), the eclipse shaded."""
+    nu_deg = np.degrees(loads.true_anomaly)
+    fig, ax = new_figure(WIDE)
+    arc = eclipse_arc_deg(beta, radius)
+    if arc is not None:
+        shade_eclipse(ax, *arc)
+    ax.plot(nu_deg, loads.solar.sum(axis=1), color=SOURCE_COLORS["solar"], lw=2.0, label=SOURCE_LABELS["solar"])
+    ax.plot(nu_deg, loads.albedo.sum(axis=1), color=SOURCE_COLORS["albedo"], lw=2.0, ls="--",
+            label=SOURCE_LABELS["albedo"])
+    degree_axis(ax)
+    ax.set_ylim(bottom=0)
+    ax.set_ylabel("heat absorbed (W)")
+    ax.legend(loc="upper center")
+    return fig
+
+
+def albedo_faces_figure(radius, beta, step_deg=1.0, spacecraft=None):
+    """F̃_iE(ν) for every face of Libertad 2 in velocity-nadir attitude at angle β (rad),
+    orbit radius R (m): the per-face breakdown the paper left to ESATAN for β ≠ 0."""
+    spacecraft = spacecraft or libertad2()
+    nu_deg = np.arange(0.0, 360.0 + step_deg / 2, step_deg)
+    sun = sun_direction_local(beta, np.radians(nu_deg))
+    normals = face_normals_local(spacecraft)
+    f = albedo_view_factor(normals[None, :, :], sun[:, None, :], radius)
+    fig, ax = new_figure(WIDE)
+    arc = eclipse_arc_deg(beta, radius)
+    if arc is not None:
+        shade_eclipse(ax, *arc)
+    styles = {"left": "-", "right": "--", "front": "-", "rear": ":", "bottom": "-", "top": "-"}
+    for i, name in enumerate(spacecraft.face_names):
+        ax.plot(nu_deg, f[:, i], color=FACE_COLORS[name], lw=1.8, ls=styles.get(name, "-"),
+                label=rf"{i + 1} {name}")
+    degree_axis(ax)
+    ax.set_ylim(bottom=0)
+    ax.set_ylabel(r"albedo view factor $\tilde F_{iE}$ (–)")
+    ax.set_title(rf"$\beta$ = {np.degrees(beta):.0f}°")
+    ax.legend(loc="upper center", ncol=3)
+    return fig
+
+
+def albedo_beta_figure(spacecraft, radius, betas, step_deg=1.0):
+    """Q_alb(ν), W, summed over the faces, for several β (rad) at orbit radius R (m)."""
+    nu_deg = np.arange(0.0, 360.0 + step_deg / 2, step_deg)
+    fig, ax = new_figure(WIDE)
+    shades = plt.get_cmap("viridis")(np.linspace(0.0, 0.85, len(betas)))
+    for beta, colour in zip(betas, shades):
+        q = heat_loads(spacecraft, radius, beta, np.radians(nu_deg)).albedo.sum(axis=1)
+        ax.plot(nu_deg, q, color=colour, lw=1.8, label=rf"$\beta$ = {np.degrees(beta):.0f}°")
+    degree_axis(ax)
+    ax.set_ylim(bottom=0)
+    ax.set_ylabel(r"albedo heat $Q_{alb}$ (W)")
+    ax.legend(loc="upper center", ncol=len(betas))
+    return fig
+

@@ -1,3 +1,172 @@
-"""Figures of chapter: solar (filled in with the chapter)."""
+"""Fig 4's solid line: the direct solar heat Q_S(ν) (Eqs 5, 6), in total and face by
+face, and how it changes with the β angle (chapter 02).
 
-__all__ = []
+>>> import numpy as np
+>>> import cubesat_thermal as ct
+>>> from cubesat_thermal import plots
+>>> nu = np.radians(np.arange(0.0, 360.5, 0.5))
+>>> loads = ct.heat_loads(ct.libertad2(), ct.ORBIT_RADIUS, 0.0, nu)
+>>> fig = plots.solar_flux_figure(loads, ct.ORBIT_RADIUS, 0.0)
+>>> [round(float(x), 1) for x in plots.solar.eclipse_arc_degrees(ct.ORBIT_RADIUS, 0.0)]
+[116.2, 243.8]
+
+The functions take :class:`~cubesat_thermal.fluxes.HeatLoads` (any grid of true
+anomalies ν, in rad, covering 0 to 2π) and draw ``loads.solar``; the eclipse band is
+where the library's :func:`~cubesat_thermal.orbit.in_eclipse` says the satellite is
+in Earth's shadow, so the shading and the zeros of Q_S always agree.
+"""
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ..orbit import CircularOrbit, check_beta, in_eclipse
+from ..spacecraft import FACE_NAMES
+from .style import FACE_COLORS, SOURCE_COLORS, SOURCE_LABELS, WIDE, degree_axis, new_figure, shade_eclipse
+
+__all__ = ["solar_flux_figure", "solar_faces_figure", "solar_beta_figure", "solar_mean_beta_figure"]
+
+#: Resolution, degrees of ν, with which the eclipse arc is located for shading.
+ECLIPSE_STEP_DEG = 0.01
+
+
+def eclipse_arc_degrees(radius, beta, step_deg=ECLIPSE_STEP_DEG):
+    """(start, stop) of the eclipse arc in degrees of ν, or None when the orbit sees no
+    shadow (|β| ≥ ξ). Found from :func:`in_eclipse` on a grid of ``step_deg``, each end
+    good to half a step. The shadow is centred on ν = 180°, so it is one arc."""
+    beta = float(check_beta(beta))
+    nu_deg = np.arange(0.0, 360.0, step_deg) + 0.5 * step_deg
+    dark = in_eclipse(beta, np.radians(nu_deg), radius)
+    if not dark.any():
+        return None
+    inside = nu_deg[dark]
+    return float(inside[0] - 0.5 * step_deg), float(inside[-1] + 0.5 * step_deg)
+
+
+def _shade(ax, radius, beta):
+    arc = eclipse_arc_degrees(radius, beta)
+    if arc is not None:
+        shade_eclipse(ax, *arc, label=rf"eclipse ({arc[0]:.1f}° to {arc[1]:.1f}°)")
+    return arc
+
+
+def _nu_deg(loads):
+    return np.degrees(np.asarray(loads.true_anomaly, dtype=float))
+
+
+def _beta_text(beta):
+    return rf"$\beta$ = {np.degrees(beta):.0f}°"
+
+
+def solar_flux_figure(loads, radius, beta):
+    """Fig 4, solid line: the total direct solar heat Q_S(ν) = Σ_i Q_S,i (Eq 6), W,
+    against the true anomaly ν in degrees, with the eclipse arc (180° ± ξ at β = 0)
+    shaded. ``loads`` from :func:`heat_loads` at orbit radius ``radius`` (m) and ``beta``
+    (rad)."""
+    nu = _nu_deg(loads)
+    total = loads.solar.sum(axis=1)
+    fig, ax = new_figure(WIDE)
+    _shade(ax, radius, beta)
+    ax.plot(nu, total, color=SOURCE_COLORS["solar"], lw=2, label=SOURCE_LABELS["solar"])
+    degree_axis(ax)
+    ax.set_ylim(0, 1.12 * max(total.max(), 1e-9))
+    ax.set_ylabel(r"$Q_S$ (W)")
+    ax.set_title(f"Direct solar heat absorbed by Libertad 2, {_beta_text(beta)}")
+    ax.legend(loc="upper center")
+    return fig
+
+
+def solar_faces_figure(loads, radius, beta, panels=("faces", "stacked")):
+    """Q_S,i(ν) (Eq 6) face by face, W, against ν in degrees, the eclipse shaded.
+
+    ``panels`` chooses the panels, top to bottom: ``"faces"`` one line per face,
+    ``"stacked"`` the faces stacked up to the total Q_S (the outline is Fig 4's solid
+    line). Faces that receive no direct sunlight on the whole orbit are named in a note
+    rather than drawn; the legend sits right of the axes. Colours are :data:`FACE_COLORS`, in the paper's face order.
+    """
+    panels = tuple(panels)
+    unknown = [p for p in panels if p not in ("faces", "stacked")]
+    if not panels or unknown:
+        raise ValueError(f"panels must be a non-empty sequence of 'faces' and 'stacked', got {panels!r}")
+    nu = _nu_deg(loads)
+    solar = np.asarray(loads.solar)
+    total = solar.sum(axis=1)
+    lit = [i for i, _ in enumerate(FACE_NAMES) if solar[:, i].max() > 1e-9]
+    dark = [f"{i + 1} {FACE_NAMES[i]}" for i in range(len(FACE_NAMES)) if i not in lit]
+    size = (8.0, 3.6) if len(panels) == 1 else (8.0, 5.5)
+    fig, axes = new_figure(size, nrows=len(panels), sharex=True, squeeze=False)
+    top = max(total.max(), 1e-9) * 1.12
+    for ax, panel in zip(axes[:, 0], panels):
+        _shade(ax, radius, beta)
+        if panel == "faces":
+            for i in lit:
+                ax.plot(nu, solar[:, i], color=FACE_COLORS[FACE_NAMES[i]], lw=1.8,
+                        label=f"{i + 1} {FACE_NAMES[i]}")
+            ax.set_ylim(0, max(solar.max(), 1e-9) * 1.12)
+            ax.set_ylabel(r"$Q_{S,i}$ (W)")
+            ax.set_title(f"Each face, {_beta_text(beta)}")
+        else:
+            base = np.zeros_like(total)
+            for i in lit:
+                ax.fill_between(nu, base, base + solar[:, i], color=FACE_COLORS[FACE_NAMES[i]], alpha=0.8,
+                                lw=0, label=f"{i + 1} {FACE_NAMES[i]}")
+                base = base + solar[:, i]
+            ax.plot(nu, total, color=SOURCE_COLORS["total"], lw=1.2, label=r"total $Q_S$")
+            ax.set_ylim(0, top)
+            ax.set_ylabel(r"$Q_S$ (W)")
+            ax.set_title(f"Faces stacked to the total, {_beta_text(beta)}")
+        if dark:
+            ax.plot([], [], color="none", label="no direct sun:\n" + ", ".join(dark))
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        degree_axis(ax)
+        if ax is not axes[-1, 0]:
+            ax.set_xlabel("")
+    return fig
+
+
+def solar_beta_figure(loads_by_beta, radius):
+    """Total Q_S(ν), W, for several β angles on one axes: ``loads_by_beta`` maps β (rad)
+    to the :class:`HeatLoads` computed at it, at orbit radius ``radius`` (m). The legend
+    gives each β with its eclipse arc, which shrinks with |β| and vanishes for |β| ≥ ξ."""
+    if not loads_by_beta:
+        raise ValueError("loads_by_beta must map at least one beta (rad) to its HeatLoads")
+    betas = sorted(loads_by_beta, key=float)
+    xi = np.degrees(CircularOrbit(radius).eclipse_half_angle)
+    colors = plt.get_cmap("viridis")(np.linspace(0.0, 0.85, len(betas)))
+    fig, ax = new_figure((8.0, 3.6))
+    top = 0.0
+    for beta, color in zip(betas, colors):
+        loads = loads_by_beta[beta]
+        total = loads.solar.sum(axis=1)
+        top = max(top, total.max())
+        arc = eclipse_arc_degrees(radius, beta)
+        shadow = f"eclipse arc {arc[1] - arc[0]:.1f}°" if arc is not None else "no eclipse"
+        ax.plot(_nu_deg(loads), total, color=color, lw=1.8, label=f"{_beta_text(beta)} ({shadow})")
+    degree_axis(ax)
+    ax.set_ylim(0, 1.12 * max(top, 1e-9))
+    ax.set_ylabel(r"$Q_S$ (W)")
+    ax.set_title(rf"Direct solar heat for several $\beta$ ($\xi$ = {xi:.1f}°)")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return fig
+
+
+def solar_mean_beta_figure(betas, mean_solar, radius):
+    """Orbit-mean direct solar heat against β: ``betas`` (rad) and ``mean_solar`` (W,
+    the mean of Q_S(ν) over one orbit at each β) as computed by the caller, at orbit
+    radius ``radius`` (m). A dotted line marks β = ξ, where the eclipse disappears and
+    the curve has a kink."""
+    betas = np.degrees(np.asarray(betas, dtype=float))
+    mean_solar = np.asarray(mean_solar, dtype=float)
+    if betas.shape != mean_solar.shape or betas.ndim != 1 or betas.size < 2:
+        raise ValueError(f"betas and mean_solar must be 1-D of one length (at least 2), "
+                         f"got shapes {betas.shape} and {mean_solar.shape}")
+    xi = np.degrees(CircularOrbit(radius).eclipse_half_angle)
+    fig, ax = new_figure(WIDE)
+    ax.plot(betas, mean_solar, color=SOURCE_COLORS["solar"], lw=2, label=r"orbit mean of $Q_S$")
+    ax.axvline(xi, color="0.3", ls=":", lw=1.2, label=rf"$\beta = \xi$ = {xi:.1f}° (no eclipse beyond)")
+    low, high = np.floor(betas.min() / 15) * 15, np.ceil(betas.max() / 15) * 15
+    degree_axis(ax, label=r"$\beta$ (°)", start=low, stop=high, step=15)
+    ax.set_ylim(0, 1.15 * mean_solar.max())
+    ax.set_ylabel(r"orbit-mean $Q_S$ (W)")
+    ax.set_title(r"Orbit-mean direct solar heat against $\beta$")
+    ax.legend(loc="lower right")
+    return fig

@@ -1,3 +1,121 @@
-"""Explorers of chapter: solar (filled in with the chapter)."""
+"""The explorer of chapter 02: the direct solar heat Q_S(ν) (Eqs 5–7) as the surface
+finish and the β angle change.
 
-__all__ = []
+>>> import cubesat_thermal.widgets as w
+>>> explorer = w.SolarExplorer(draw=False)
+>>> round(explorer.state["mean"], 2), round(explorer.state["alpha_avg"], 3)
+(11.36, 0.578)
+>>> explorer.controls["alpha_u"].value = 0.0
+>>> explorer.error
+'alpha_u must lie in (0, 1], got 0.0'
+
+Sliders: the bare-surface absorptivity α_u (all of the front, bottom and rear faces
+and the part of the left, top and right faces the cells leave free), the cell coverage
+f_c of the three cell faces in percent (their absorptivity follows Eq 7, α_avg =
+f_c (α_c − η) + (1 − f_c) α_u, shown in the readout), and β in degrees. The geometry
+(:func:`load_factors`) is computed once per β and kept; moving an absorptivity slider
+only multiplies it by the new α_i (:meth:`LoadFactors.loads`).
+"""
+
+import numpy as np
+
+from .. import constants as k
+from ..fluxes import load_factors
+from ..orbit import CircularOrbit
+from ..plots.solar import eclipse_arc_degrees, solar_faces_figure
+from ..spacecraft import libertad2
+from ..units import minutes
+from .base import Explorer, slider
+
+__all__ = ["SolarExplorer"]
+
+
+class SolarExplorer(Explorer):
+    """Q_S(ν) face by face for a chosen α_u, cell coverage f_c and β, at orbit radius
+    ``radius`` (m, the paper's 7110 km by default), sampled every ``step_deg`` degrees
+    of ν. ``state`` holds, in SI: ``alpha_u``, ``cell_fraction``, ``alpha_avg``,
+    ``beta`` (rad), ``true_anomaly`` (rad), ``loads`` (HeatLoads), ``solar`` (W, (n, 6)),
+    ``total`` (W, (n,)), ``mean`` (orbit mean of Q_S, W), ``max`` (W), ``nu_max`` (rad),
+    ``eclipse`` ((start, stop) rad or None), ``eclipse_duration`` (s), ``period`` (s)."""
+
+    title = "Direct solar heat Q_S(ν): surface finish and β"
+
+    #: How many β geometries to keep (a slider position each).
+    CACHE_SIZE = 32
+
+    def __init__(self, radius=k.ORBIT_RADIUS, step_deg=0.5, draw=True):
+        self.orbit = CircularOrbit(radius)
+        if not 0.0 < step_deg <= 5.0:
+            raise ValueError(f"step_deg must lie in (0, 5] degrees, got {step_deg!r}")
+        self.true_anomaly = np.radians(np.arange(0.0, 360.0 + 0.5 * step_deg, step_deg))
+        self._shape = libertad2()            # areas and normals: all load_factors reads
+        self._geometry = {}
+        paper = libertad2()
+        self.reference = self.geometry(0.0).loads(paper).solar.sum(axis=1)   # the paper's case
+        controls = {
+            "alpha_u": slider("bare-surface absorptivity α_u", k.BARE_ABSORPTIVITY, 0.0, 1.0, 0.01),
+            "cell_fraction": slider("cell coverage f_c of left, top, right", 100 * k.CELL_FRACTION,
+                                    0.0, 100.0, 0.01, "%"),
+            "beta": slider("β", 0.0, -90.0, 90.0, 1.0, "°", readout_format=".0f"),
+        }
+        super().__init__(controls, draw=draw)
+
+    def geometry(self, beta):
+        """The :class:`LoadFactors` at ``beta`` (rad), computed once and kept."""
+        key = float(beta)
+        if key not in self._geometry:
+            factors = load_factors(self._shape, self.orbit.radius, key, self.true_anomaly)
+            if len(self._geometry) >= self.CACHE_SIZE:
+                self._geometry.pop(next(iter(self._geometry)))
+            self._geometry[key] = factors
+        return self._geometry[key]
+
+    def compute(self, alpha_u, cell_fraction, beta):
+        beta = np.radians(beta)
+        spacecraft = libertad2(alpha_u=alpha_u, cell_fraction=cell_fraction / 100.0)
+        loads = self.geometry(beta).loads(spacecraft)
+        total = loads.solar.sum(axis=1)
+        peak = int(np.argmax(total))
+        arc = eclipse_arc_degrees(self.orbit.radius, beta)
+        period = self.orbit.period
+        duration = 0.0 if arc is None else (arc[1] - arc[0]) / 360.0 * period
+        return {
+            "alpha_u": float(alpha_u),
+            "cell_fraction": float(cell_fraction) / 100.0,
+            "alpha_avg": float(spacecraft.face("left").absorptivity),
+            "beta": float(beta),
+            "true_anomaly": self.true_anomaly,
+            "loads": loads,
+            "solar": loads.solar,
+            "total": total,
+            # The grid runs 0..360° with both ends: drop the repeated end for the mean.
+            "mean": float(total[:-1].mean()),
+            "max": float(total[peak]),
+            "nu_max": float(self.true_anomaly[peak]),
+            "eclipse": None if arc is None else tuple(np.radians(arc)),
+            "eclipse_duration": float(duration),
+            "period": float(period),
+        }
+
+    def readout(self, state):
+        xi = np.degrees(self.orbit.eclipse_half_angle)
+        if state["eclipse"] is None:
+            shadow = f"no eclipse (|β| ≥ ξ = {xi:.1f}°)"
+        else:
+            shadow = (f"eclipse {minutes(state['eclipse_duration']):.1f} min of P = "
+                      f"{minutes(state['period']):.1f} min "
+                      f"({100 * state['eclipse_duration'] / state['period']:.0f} %)")
+        return (f"α<sub>avg</sub> = {state['alpha_avg']:.3f} on the cell faces (Eq 7) &nbsp;|&nbsp; "
+                f"orbit-mean Q<sub>S</sub> = <b>{state['mean']:.2f} W</b> &nbsp;|&nbsp; "
+                f"max Q<sub>S</sub> = <b>{state['max']:.2f} W</b> at ν = {np.degrees(state['nu_max']):.1f}° "
+                f"&nbsp;|&nbsp; {shadow}")
+
+    def draw(self, state):
+        fig = solar_faces_figure(state["loads"], self.orbit.radius, state["beta"], panels=("stacked",))
+        ax = fig.axes[0]
+        ax.plot(np.degrees(self.true_anomaly), self.reference, color="0.2", lw=1.0, ls="--",
+                label="paper's case\n" + r"($\beta$ = 0°, $\alpha_u$ = 0.5)")
+        top = max(state["total"].max(), self.reference.max())
+        ax.set_ylim(0, 1.12 * top)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        return fig
