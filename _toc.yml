@@ -7,6 +7,7 @@ parts:
       - file: book/notation
   - caption: Chapters
     chapters:
+      - file: notebooks/00-libertad-2
       - file: notebooks/01-single-node-model
       - file: notebooks/02-direct-solar
       - file: notebooks/04-albedo

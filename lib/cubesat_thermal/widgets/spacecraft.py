@@ -1,3 +1,64 @@
-"""Explorers of chapter 00 (filled in with the chapter)."""
+"""Chapter 00: the surface finish of Libertad 2 and what it does to the mean temperature."""
 
-__all__ = []
+import html
+
+import numpy as np
+
+from .. import constants as k
+from ..spacecraft import libertad2
+from ..units import celsius
+from ..plots.style import FACE_COLORS, new_figure
+from .base import Explorer, slider
+
+__all__ = ["OpticsExplorer"]
+
+
+class OpticsExplorer(Explorer):
+    """Sliders for the solar-cell coverage f_c of the left, top and right faces and the
+    bare-surface emissivity ε_u and absorptivity α_u. Shows α_avg and ε_avg (Eqs 7, 18),
+    A_eff (Eq 2) and the orbit-mean temperature T0 (Eq 28) on the paper's orbit
+    (R = 7110 km, β = 0), and draws α_i and ε_i face by face."""
+
+    title = "Surface finish of Libertad 2"
+
+    def __init__(self, draw=True, radius=k.ORBIT_RADIUS):
+        from ..thermal import mean_temperature      # the temperature half of the library
+
+        self._mean_temperature = mean_temperature
+        self.radius = radius
+        controls = {
+            "cell_coverage": slider("cell coverage f_c", 100 * k.CELL_FRACTION, 0.0, 100.0, 0.5, "%", ".1f"),
+            "eps_u": slider("bare emissivity ε_u", k.BARE_EMISSIVITY, 0.0, 1.0, 0.01),
+            "alpha_u": slider("bare absorptivity α_u", k.BARE_ABSORPTIVITY, 0.0, 1.0, 0.01),
+        }
+        super().__init__(controls, draw=draw)
+
+    def compute(self, cell_coverage, eps_u, alpha_u):
+        spacecraft = libertad2(eps_u=eps_u, alpha_u=alpha_u, cell_fraction=cell_coverage / 100.0)
+        cells = [f.has_cells for f in spacecraft.faces]
+        return {
+            "spacecraft": spacecraft,
+            "alpha_avg": float(spacecraft.absorptivity[cells][0]),
+            "eps_avg": float(spacecraft.emissivity[cells][0]),
+            "a_eff": float(spacecraft.a_eff),
+            "t0": float(self._mean_temperature(spacecraft, self.radius, 0.0)),
+        }
+
+    def readout(self, state):
+        return (f"α_avg = {state['alpha_avg']:.3f} &nbsp; ε_avg = {state['eps_avg']:.3f} &nbsp; "
+                f"A_eff = {state['a_eff'] * 1e4:.1f} cm² &nbsp; "
+                f"T0 = {state['t0']:.1f} K ({celsius(state['t0']):.1f} °C) {html.escape('at β = 0')}")
+
+    def draw(self, state):
+        spacecraft = state["spacecraft"]
+        fig, ax = new_figure((6.4, 2.8))
+        x = np.arange(len(spacecraft.faces))
+        colors = [FACE_COLORS[name] for name in spacecraft.face_names]
+        ax.bar(x - 0.2, spacecraft.absorptivity, 0.4, color=colors, edgecolor="k", label="absorptivity α")
+        ax.bar(x + 0.2, spacecraft.emissivity, 0.4, color=colors, edgecolor="k", hatch="//", alpha=0.6,
+               label="emissivity ε")
+        ax.set_xticks(x, [f"{i} {n}" for i, n in enumerate(spacecraft.face_names, start=1)])
+        ax.set_ylim(0, 1)
+        ax.set_ylabel("α, ε (dimensionless)")
+        ax.legend(loc="upper left")
+        return fig

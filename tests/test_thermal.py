@@ -1,0 +1,354 @@
+"""Eq 1 solved three ways (the paper's split-interval RK45 march, the periodic
+collocation, the β sweep), against each other, against the heat loads of fluxes.py,
+and against the numbers of Garzón & Villanueva (2018): T0, τ, Fig 8, Fig 16."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import cubesat_thermal as ct
+from cubesat_thermal import constants as k
+from cubesat_thermal.thermal import (
+    extremes_vs_beta, load_breakpoints, mean_temperature, orbit_heat_load, periodic_temperature,
+    time_constant, transient_temperature,
+)
+
+R = 7110e3
+XI = np.arcsin(k.EARTH_RADIUS / R)
+PERIOD = ct.CircularOrbit(R).period
+BETAS_DEG = (0.0, 30.0, 60.0, 70.0, 90.0)
+
+
+def _with_cell_optics(spacecraft, alpha=None, eps=None):
+    faces = [dataclasses.replace(f, absorptivity=alpha or f.absorptivity, emissivity=eps or f.emissivity)
+             if f.has_cells else f for f in spacecraft.faces]
+    return ct.Spacecraft(tuple(faces))
+
+
+@pytest.fixture(scope="module")
+def periodic():
+    sc = ct.libertad2()
+    return {b: periodic_temperature(sc, R, np.radians(b)) for b in BETAS_DEG}
+
+
+@pytest.fixture(scope="module")
+def after_50_periods(periodic):
+    """The transient from T(0) = 270 K, sampled over period 51 at the periodic nodes."""
+    sc = ct.libertad2()
+    out = {}
+    for b, p in periodic.items():
+        _, temperature = transient_temperature(sc, R, np.radians(b), 51 * PERIOD, 270.0, times=50 * PERIOD + p.time)
+        out[b] = temperature
+    return out
+
+
+# ----------------------------------------------------------------------- the loads
+
+def test_breakpoints_at_beta_0_are_the_papers_five_subintervals():
+    points = np.degrees(load_breakpoints(ct.libertad2(), R, 0.0))
+    xi = np.degrees(XI)
+    np.testing.assert_allclose(points, [0, 90, 180 - xi, 180 + xi, 270, 360], atol=1e-9)
+
+
+@pytest.mark.parametrize("beta_deg", [20.0, 50.0, 63.0, 70.0, 90.0, -40.0])
+def test_breakpoints_are_the_eclipse_edges_and_the_face_terminators(beta_deg):
+    beta = np.radians(beta_deg)
+    points = load_breakpoints(ct.libertad2(), R, beta)[1:-1]
+    edge = np.isclose(np.cos(beta) * np.cos(points), -np.cos(XI), atol=1e-12)
+    assert edge.sum() == (2 if abs(beta) < XI else 0)
+    # Every other point is where a face's n·s changes sign, outside the eclipse.
+    inside = np.cos(beta) * np.cos(points[~edge]) < -np.cos(XI)
+    assert not inside.any()
+    if abs(beta_deg) == 90.0:
+        assert points.size == 0
+    else:   # top/bottom at 90° and 270°, front/rear at 180° (if lit)
+        assert np.allclose(np.sort(np.degrees(points[~edge]))[:1], [90.0])
+
+
+@pytest.mark.parametrize("beta_deg", [0.0, 35.0, 63.0, 75.0, 90.0])
+def test_orbit_heat_load_reproduces_heat_loads(beta_deg):
+    sc, beta = ct.libertad2(), np.radians(beta_deg)
+    load = orbit_heat_load(sc, R, beta)
+    nu = np.radians(np.arange(0.25, 360.0, 0.5))       # off the breakpoints
+    direct = ct.heat_loads(sc, R, beta, nu)
+    np.testing.assert_allclose(load.solar(nu), direct.solar.sum(1), atol=1e-9)
+    assert np.abs(load.albedo(nu) - direct.albedo.sum(1)).max() < 2e-3      # 65-sample interpolant
+    assert load.earth_ir == pytest.approx(direct.earth_ir.sum(1)[0], rel=1e-12)
+    np.testing.assert_allclose(load(nu), direct.total, atol=2e-3)
+
+
+def test_albedo_interpolant_converges_with_samples():
+    sc = ct.libertad2()
+    nu = np.radians(np.arange(0.1, 360.0, 0.3))
+    truth = ct.heat_loads(sc, R, 0.0, nu).albedo.sum(1)
+    errors = [np.abs(orbit_heat_load(sc, R, 0.0, albedo_samples=m).albedo(nu) - truth).max() for m in (33, 65, 257)]
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[1] < 2e-3 and errors[2] < 2e-5
+
+
+def test_mirror_half_sampling_of_the_albedo_is_exact():
+    # A box's faces pair up under ν → −ν, so only ν in [0, π] is computed; a spacecraft
+    # without the rear face has no such pairing and is sampled all round.
+    from cubesat_thermal.fluxes import face_normals_local
+    from cubesat_thermal.thermal import _albedo_samples, _mirror_partners
+    box = ct.libertad2()
+    no_rear = ct.Spacecraft(box.faces[:5])
+    assert _mirror_partners(face_normals_local(box)) is not None
+    assert _mirror_partners(face_normals_local(no_rear)) is None
+    nu = np.arange(65) * 2 * np.pi / 65
+    for sc in (box, no_rear):
+        for beta in (0.0, 0.7, -1.2):
+            albedo, earth_ir = _albedo_samples(sc, face_normals_local(sc), R, beta, 65)
+            direct = ct.load_factors(sc, R, beta, nu)
+            np.testing.assert_allclose(albedo, direct.albedo, atol=1e-12)
+            np.testing.assert_allclose(earth_ir, direct.earth_ir[0], atol=1e-15)
+    # and the five-faced craft goes through the solvers as well
+    p = periodic_temperature(no_rear, R, 0.3)
+    _, transient = transient_temperature(no_rear, R, 0.3, 31 * PERIOD, p.t0, times=30 * PERIOD + p.time)
+    assert np.abs(transient - p.temperature).max() < 0.01
+
+
+def test_solar_load_is_one_sided_at_the_eclipse_edges():
+    load = orbit_heat_load(ct.libertad2(), R, 0.0)
+    entry = np.pi - XI
+    j = load.piece(entry)                                  # the eclipse piece starts here
+    assert load.solar(entry, piece=j) == 0.0
+    assert load.solar(entry, piece=j - 1) > 14.0            # the ~15 W jump
+
+
+def test_q0_is_exact_at_the_paper_parameters():
+    sc = ct.libertad2()
+    load = orbit_heat_load(sc, R, 0.0)
+    a = dict(zip(sc.face_names, sc.absorptivity * sc.areas))
+    solar = k.SOLAR_CONSTANT / (2 * np.pi) * (2 * a["top"] + 2 * a["bottom"] * (1 - np.sin(XI))
+                                              + (a["front"] + a["rear"]) * (1 + np.cos(XI)))
+    nu = np.arange(8000) * 2 * np.pi / 8000               # the albedo is continuous: spectral
+    albedo = ct.heat_loads(sc, R, 0.0, nu).albedo.sum(1).mean()
+    q0 = solar + albedo + ct.heat_loads(sc, R, 0.0, [0.0]).earth_ir.sum()
+    assert load.mean == pytest.approx(q0, abs=1e-6)
+    assert load.mean == pytest.approx(15.916181, abs=2e-6)
+
+
+def test_t0_and_time_constant_match_the_paper():
+    sc = ct.libertad2()
+    t0 = mean_temperature(sc, R, 0.0)
+    assert t0 == pytest.approx(270.21, abs=0.05)                         # paper: 270.210 K
+    assert t0 == pytest.approx(270.2365, abs=1e-3)                       # exact Q0
+    assert t0 - k.ZERO_CELSIUS == pytest.approx(-2.9, abs=0.05)
+    assert time_constant(sc, R, 0.0) / 60 == pytest.approx(65.2, abs=0.1)   # Eq 32
+
+
+def test_the_papers_rounded_optics_explain_its_t0():
+    # α_avg = 0.578, ε_avg = 0.557 as printed, instead of 0.578468 and 0.557024.
+    rounded = _with_cell_optics(ct.libertad2(), alpha=0.578, eps=0.557)
+    assert mean_temperature(rounded, R, 0.0) == pytest.approx(270.210, abs=0.001)
+    # whereas a 360-point rectangle rule over the jumping load lands far off
+    nu = np.arange(360) * 2 * np.pi / 360
+    q0 = ct.heat_loads(ct.libertad2(), R, 0.0, nu).total.mean()
+    t0 = (q0 / (ct.libertad2().a_eff * k.STEFAN_BOLTZMANN)) ** 0.25
+    assert q0 == pytest.approx(15.9388, abs=1e-4) and t0 > 270.3
+
+
+# ------------------------------------------------------- periodic against transient
+
+@pytest.mark.parametrize("beta_deg", BETAS_DEG)
+def test_periodic_matches_the_transient_after_50_periods(periodic, after_50_periods, beta_deg):
+    p, transient = periodic[beta_deg], after_50_periods[beta_deg]
+    assert np.abs(transient - p.temperature).max() <= 0.01
+    assert transient.min() == pytest.approx(p.t_min, abs=0.01)
+    assert transient.max() == pytest.approx(p.t_max, abs=0.01)
+
+
+def test_the_papers_two_ways_to_t0_agree_to_six_figures(periodic):
+    # (i) Eq 27 on the numerically computed T(t) over period n = 50 to 51 (RK45 dense
+    # output, trapezoid on 4000 intervals), (ii) Eq 28 with the exact Q0.
+    sc, p = ct.libertad2(), periodic[0.0]
+    times = 50 * PERIOD + np.linspace(0.0, PERIOD, 4001)
+    _, temperature = transient_temperature(sc, R, 0.0, 51 * PERIOD, 270.0, times=times)
+    t0_eq27 = (np.trapezoid(temperature**4, times) / PERIOD) ** 0.25
+    # Six significant figures: within half a unit of the sixth (0.0005 K); in fact 1e-4 K.
+    assert abs(t0_eq27 - p.t0) < 2e-4
+    assert abs(t0_eq27 - p.t0) / p.t0 < 1e-6
+    # and on the periodic solution itself (its Simpson rule is the collocation's)
+    assert p.t0_from_temperature == pytest.approx(p.t0, rel=1e-8)
+
+
+def test_transients_from_several_initial_temperatures_converge(periodic):
+    # Fig 8: T(0) = 200, 270 and 320 K approach the same periodic oscillation.
+    sc, p = ct.libertad2(), periodic[0.0]
+    starts = 50 * PERIOD + p.time
+    checkpoints = PERIOD * np.array([1.0, 2.0, 3.0, 4.0, 5.0])
+    for t_initial in (200.0, 320.0):
+        times = np.concatenate([checkpoints, starts])
+        _, temperature = transient_temperature(sc, R, 0.0, 51 * PERIOD, t_initial, times=times)
+        gaps = np.abs(temperature[:5] - p.temperature[0])
+        assert np.all(np.diff(gaps) < 0) and gaps[0] > 1.0 and gaps[-1] < 0.1
+        assert np.all(gaps[1:] / gaps[:-1] < 0.35)          # about e^(-P/τ) a period
+        assert np.abs(temperature[5:] - p.temperature).max() <= 0.01
+
+
+def test_transient_output_starts_at_the_initial_temperature_and_visits_every_split():
+    sc = ct.libertad2()
+    times, temperature = transient_temperature(sc, R, 0.0, 2 * PERIOD, 250.0)
+    assert times[0] == 0.0 and temperature[0] == 250.0 and times[-1] == pytest.approx(2 * PERIOD)
+    assert np.all(np.diff(times) > 0)
+    splits = np.concatenate([load_breakpoints(sc, R, 0.0)[:-1] / (2 * np.pi) * PERIOD + n * PERIOD for n in (0, 1)])
+    assert all(np.isclose(times, s, rtol=0, atol=1e-6).any() for s in splits)
+
+
+def test_periodic_collocation_is_converged():
+    sc = ct.libertad2()
+    fine = periodic_temperature(sc, R, 0.0, steps=1024)
+    coarse = periodic_temperature(sc, R, 0.0)
+    assert np.abs(fine.temperature_at(coarse.time) - coarse.temperature).max() < 1e-4
+    assert coarse.t_min == pytest.approx(fine.t_min, abs=1e-4)
+    assert coarse.t_max == pytest.approx(fine.t_max, abs=1e-4)
+    # The albedo interpolant's sample count hardly matters either.
+    finer_albedo = periodic_temperature(sc, R, 0.0, albedo_samples=257)
+    assert np.abs(finer_albedo.temperature_at(coarse.time) - coarse.temperature).max() < 0.005
+
+
+def test_periodic_solution_values_at_the_paper_parameters(periodic):
+    p = periodic[0.0]
+    assert p.temperature[0] == p.temperature[-1]
+    assert p.time[-1] == pytest.approx(PERIOD) and p.true_anomaly[-1] == pytest.approx(2 * np.pi)
+    assert p.q0 == pytest.approx(15.916181, abs=2e-6)
+    assert p.time_constant / 60 == pytest.approx(65.2, abs=0.1)
+    # The minimum is reached at eclipse exit, where the solar load switches back on.
+    exit_time = (np.pi + XI) / (2 * np.pi) * PERIOD
+    assert p.t_min == pytest.approx(float(p.temperature_at(exit_time)), abs=1e-9)
+    assert p.t_min - k.ZERO_CELSIUS == pytest.approx(-20.74, abs=0.01)
+    assert p.t_max - k.ZERO_CELSIUS == pytest.approx(14.50, abs=0.01)
+    assert p.t_min < p.time_average < p.t0 < p.t_max
+
+
+def test_constant_load_at_beta_90_gives_constant_temperature(periodic):
+    p = periodic[90.0]
+    assert p.t_max - p.t_min < 1e-6
+    assert p.t_min == pytest.approx(p.t0, abs=1e-6)
+
+
+def test_heat_capacity_scales_the_swing_not_the_mean():
+    sc = ct.libertad2()
+    light, heavy = periodic_temperature(sc, R, 0.0, heat_capacity=300.0), periodic_temperature(sc, R, 0.0, 3000.0)
+    assert light.t0 == heavy.t0
+    assert light.t_max - light.t_min > 2 * (heavy.t_max - heavy.t_min)
+    # A very small C (τ ≈ 2 s): T follows the quasi-static (Q/σA)^(1/4), lagging by about
+    # τ dT/dt, and nothing under- or overflows on the way.
+    tiny = periodic_temperature(sc, R, 0.0, heat_capacity=0.5)
+    load = orbit_heat_load(sc, R, 0.0)
+    quasi = (load(np.pi / 4) / (sc.a_eff * k.STEFAN_BOLTZMANN)) ** 0.25
+    assert float(tiny.temperature_at(PERIOD / 8)) == pytest.approx(quasi, abs=0.3)
+    assert np.isfinite(tiny.temperature).all()
+
+
+# --------------------------------------------------------------- extremes against β
+
+@pytest.fixture(scope="module")
+def sweep():
+    crafts = [ct.libertad2(eps_u=e) for e in (0.05, 0.1, 0.5)]
+    return extremes_vs_beta(crafts, R, np.radians(np.arange(0.0, 91.0, 1.0)))
+
+
+def test_extremes_agree_with_periodic_temperature(sweep, periodic):
+    for b in BETAS_DEG:
+        i = int(b)
+        assert sweep.t_min[0, i] == pytest.approx(periodic[b].t_min, abs=0.05)
+        assert sweep.t_max[0, i] == pytest.approx(periodic[b].t_max, abs=0.05)
+
+
+def test_t_max_peaks_at_xi_with_a_kink():
+    xi = np.degrees(XI)
+    offsets = np.array([-2.0, -1.0, -0.1, 0.0, 0.1, 1.0, 2.0])
+    ex = extremes_vs_beta(ct.libertad2(), R, np.radians(xi + offsets))
+    assert np.argmax(ex.t_max) == 3
+    slope = np.diff(ex.t_max) / np.diff(offsets)            # K per degree
+    left, right = slope[2], slope[3]                         # just below and just above ξ
+    assert left > 0 > right
+    # The rise steepens toward ξ (the eclipse shrinks like √(ξ − β)), the fall does not:
+    # a corner, not a smooth maximum.
+    assert left > 3 * slope[0] and left > 10 * abs(right)
+
+
+def test_t_max_rises_to_xi_then_falls_and_meets_t_min_at_90(sweep):
+    i_xi = int(round(np.degrees(XI)))
+    for t_max in sweep.t_max:
+        assert np.argmax(t_max) == i_xi
+        assert np.all(np.diff(t_max[:i_xi]) > 0) and np.all(np.diff(t_max[i_xi + 1:]) < 0)
+    np.testing.assert_allclose(sweep.t_max[:, -1], sweep.t_min[:, -1], atol=1e-6)
+
+
+def test_higher_bare_emissivity_is_colder_at_every_beta(sweep):
+    assert np.all(np.diff(sweep.t_max, axis=0) < 0)
+    assert np.all(np.diff(sweep.t_min, axis=0) < 0)
+    assert sweep.t_max.shape == sweep.t_min.shape == (3, 91)
+
+
+def test_extremes_for_one_spacecraft_and_the_paper_ranges(sweep):
+    one = extremes_vs_beta(ct.libertad2(), R, np.radians([0.0, 45.0]))
+    assert one.t_min.shape == (2,)
+    np.testing.assert_allclose(one.t_max, sweep.t_max[0, [0, 45]], atol=1e-6)
+    # ε_u = 0.05: T_max stays below 60 °C for every β (Fig 16, Table 1).
+    assert sweep.t_max[0].max() - k.ZERO_CELSIUS < 60.0
+
+
+def test_extremes_reject_spacecraft_of_another_shape():
+    other = ct.Spacecraft(tuple(dataclasses.replace(f, area=2 * f.area) for f in ct.libertad2().faces))
+    with pytest.raises(ValueError, match=r"spacecraft\[1\]"):
+        extremes_vs_beta([ct.libertad2(), other], R, [0.0])
+    with pytest.raises(ValueError, match="non-empty"):
+        extremes_vs_beta([], R, [0.0])
+
+
+# ---------------------------------------------------------------------- bad input
+
+@pytest.mark.parametrize("bad", [0.0, -921.6, float("nan")])
+def test_bad_heat_capacity_is_rejected(bad):
+    sc = ct.libertad2()
+    for call in (lambda: periodic_temperature(sc, R, 0.0, heat_capacity=bad),
+                 lambda: transient_temperature(sc, R, 0.0, 100.0, 270.0, heat_capacity=bad),
+                 lambda: extremes_vs_beta(sc, R, [0.0], heat_capacity=bad),
+                 lambda: time_constant(sc, R, 0.0, heat_capacity=bad)):
+        with pytest.raises(ValueError, match="heat_capacity"):
+            call()
+
+
+@pytest.mark.parametrize("bad", [0.0, -5.0, float("nan"), float("inf")])
+def test_bad_initial_temperature_is_rejected(bad):
+    with pytest.raises(ValueError, match=r"t_initial .*K|t_initial must be finite"):
+        transient_temperature(ct.libertad2(), R, 0.0, 100.0, bad)
+
+
+@pytest.mark.parametrize("bad", [0.0, -1.0, float("nan")])
+def test_bad_end_time_is_rejected(bad):
+    with pytest.raises(ValueError, match="t_end"):
+        transient_temperature(ct.libertad2(), R, 0.0, bad, 270.0)
+
+
+def test_error_messages_name_value_and_range():
+    with pytest.raises(ValueError) as info:
+        periodic_temperature(ct.libertad2(), R, 0.0, heat_capacity=-1.0)
+    assert "heat_capacity" in str(info.value) and "-1.0" in str(info.value) and "(0, inf]" in str(info.value)
+    with pytest.raises(ValueError, match=r"t_initial must lie in \(0, inf\] K, got -3.0"):
+        transient_temperature(ct.libertad2(), R, 0.0, 100.0, -3.0)
+
+
+def test_bad_beta_radius_and_spacecraft_are_rejected():
+    sc = ct.libertad2()
+    with pytest.raises(ValueError, match="beta"):
+        periodic_temperature(sc, R, float("nan"))
+    with pytest.raises(ValueError, match="beta"):
+        periodic_temperature(sc, R, 2.0)
+    with pytest.raises(ValueError, match="betas"):
+        extremes_vs_beta(sc, R, [0.0, float("nan")])
+    with pytest.raises(ValueError, match="beta"):
+        extremes_vs_beta(sc, R, [0.0, 3.0])
+    with pytest.raises(ValueError, match="radius"):
+        transient_temperature(sc, 6000e3, 0.0, 100.0, 270.0)
+    with pytest.raises(ValueError, match="spacecraft"):
+        periodic_temperature("libertad2", R, 0.0)
+    with pytest.raises(ValueError, match="times"):
+        transient_temperature(sc, R, 0.0, 100.0, 270.0, times=[50.0, 200.0])
+    with pytest.raises(ValueError, match="albedo_samples"):
+        orbit_heat_load(sc, R, 0.0, albedo_samples=64)
