@@ -14,7 +14,7 @@ from .orbit import CircularOrbit, in_eclipse, sun_direction_local
 from .viewfactors import earth_ir_view_factor, albedo_view_factor
 from .fluxes import HeatLoads, LoadFactors, heat_loads, load_factors
 from .sun import julian_date, solar_vector, sun_mean_anomaly, sun_right_ascension_declination
-from .seasons import beta_angle
+from .seasons import YearlyExtremes, beta_angle, beta_grid, yearly_extremes
 from .thermal import (OrbitHeatLoad, PeriodicTemperature, TemperatureExtremes, extremes_vs_beta, load_breakpoints,
                       mean_temperature, orbit_heat_load, periodic_temperature, time_constant, transient_temperature)
 from .fourier import FourierSeries, LinearResponse, fourier_coefficients, jensen_gap, linear_response
@@ -27,6 +27,7 @@ __all__ = [
     "earth_ir_view_factor", "albedo_view_factor",
     "HeatLoads", "LoadFactors", "heat_loads", "load_factors",
     "julian_date", "solar_vector", "sun_mean_anomaly", "sun_right_ascension_declination", "beta_angle",
+    "YearlyExtremes", "beta_grid", "yearly_extremes",
     "OrbitHeatLoad", "PeriodicTemperature", "TemperatureExtremes", "extremes_vs_beta", "load_breakpoints",
     "mean_temperature", "orbit_heat_load", "periodic_temperature", "time_constant", "transient_temperature",
     "FourierSeries", "LinearResponse", "fourier_coefficients", "jensen_gap", "linear_response",

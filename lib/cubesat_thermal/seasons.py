@@ -1,4 +1,5 @@
-"""The year of a mission: the β angle between the orbit plane and the Sun (Eqs 41-45).
+"""The year of a mission: the β angle between the orbit plane and the Sun (Eqs 41-45),
+and the temperature extremes it brings (Fig 17).
 
 >>> from datetime import datetime
 >>> import numpy as np
@@ -15,12 +16,14 @@ about +0.948°/day, eastward, for i = 98°) while the Sun moves along the eclipt
 """
 
 import datetime as _dt
+from dataclasses import dataclass
 
 import numpy as np
 
 from . import constants as k
 from ._validation import in_range
 from .orbit import CircularOrbit
+from .spacecraft import Spacecraft
 from .sun import JULIAN_DATE_MAX, JULIAN_DATE_MIN, julian_date, solar_vector
 
 
@@ -51,3 +54,60 @@ def beta_angle(days, orbit, launch):
     normal = orbit.normal(days * k.SECONDS_PER_DAY)
     sine = np.clip(np.sum(sun * normal, axis=-1), -1.0, 1.0)
     return np.arcsin(sine)
+
+
+@dataclass(frozen=True)
+class YearlyExtremes:
+    """T_min(t) and T_max(t) over a mission (Fig 17), K, at ``days`` after launch, with
+    the β(t) (rad) they follow and the β sweep (``sweep``, a TemperatureExtremes) they
+    were read from. Shapes (n_days,) for one spacecraft, (n_spacecraft, n_days) for
+    several."""
+
+    days: np.ndarray
+    beta: np.ndarray
+    t_min: np.ndarray
+    t_max: np.ndarray
+    sweep: object
+
+
+def beta_grid(radius, step=np.radians(0.5)):
+    """β values in [0, π/2], rad, every ``step``, with the eclipse limit ξ (Eq 4) added:
+    T_max(β) and T_min(β) have a kink there, which a grid must hold to interpolate it."""
+    step = in_range("step", step, 0.0, np.pi / 4, low_open=True, unit="rad")
+    xi = CircularOrbit(radius).eclipse_half_angle
+    return np.unique(np.concatenate([np.arange(0.0, np.pi / 2, float(step)), [xi, np.pi / 2]]))
+
+
+def yearly_extremes(spacecraft, orbit, launch, days, heat_capacity=k.HEAT_CAPACITY, beta_step=np.radians(0.5)):
+    """The yearly extremes T_min(t) = T_min(β(t)) and T_max(t) = T_max(β(t)) (Fig 17), K.
+
+    The paper's argument: β changes over months, the temperature settles within a few
+    orbits (τ ≈ 65 min), so at every day the orbit is taken to be in its periodic state
+    for that day's β. The extremes are swept once over a β grid (:func:`beta_grid`:
+    every 0.5°, with ξ included) by :func:`~cubesat_thermal.thermal.extremes_vs_beta`
+    and read at |β(t)| by linear interpolation, not solved day by day. |β| is enough
+    because a box with identical left and right faces sees the same loads at ±β.
+
+    ``spacecraft`` a Spacecraft or a sequence differing only in surface optics;
+    ``orbit`` a CircularOrbit (its raan is Ω₀ at launch); ``launch`` a UTC datetime;
+    ``days`` days since launch (1-D).
+    """
+    from .thermal import extremes_vs_beta
+
+    days = np.atleast_1d(in_range("days", days, 0.0, np.inf, unit="days after launch"))
+    if days.ndim != 1:
+        raise ValueError(f"days must be a number or a 1-D array, got shape {days.shape}")
+    beta = beta_angle(days, orbit, launch)
+    crafts = [spacecraft] if isinstance(spacecraft, Spacecraft) else list(spacecraft)
+    asymmetric = [sc for sc in crafts if not np.allclose(sc.face("left").absorptivity, sc.face("right").absorptivity)
+                  or not np.allclose(sc.face("left").emissivity, sc.face("right").emissivity)]
+    if asymmetric:
+        raise ValueError("yearly_extremes reads the sweep at |beta|, so the left and right faces must have the same optics")
+    grid = beta_grid(orbit.radius, beta_step)
+    sweep = extremes_vs_beta(spacecraft, orbit.radius, grid, heat_capacity)
+    at = np.abs(beta)
+    t_min = np.apply_along_axis(lambda column: np.interp(at, grid, column), -1, np.atleast_2d(sweep.t_min))
+    t_max = np.apply_along_axis(lambda column: np.interp(at, grid, column), -1, np.atleast_2d(sweep.t_max))
+    if isinstance(spacecraft, Spacecraft):
+        t_min, t_max = t_min[0], t_max[0]
+    return YearlyExtremes(days=days, beta=beta, t_min=t_min, t_max=t_max, sweep=sweep)

@@ -1,0 +1,73 @@
+"""The yearly temperature extremes (Fig 17) against the paper's conclusions."""
+
+import datetime as dt
+
+import numpy as np
+import pytest
+
+import cubesat_thermal as ct
+
+ORBIT = ct.CircularOrbit(7110e3, inclination=np.radians(98.0), raan=np.radians(184.0))
+LAUNCH = dt.datetime(2019, 4, 19)
+DAYS = np.arange(0.0, 366.0)
+EMISSIVITIES = (0.05, 0.1, 0.5)
+
+
+@pytest.fixture(scope="module")
+def year():
+    return ct.yearly_extremes([ct.libertad2(eps_u=e) for e in EMISSIVITIES], ORBIT, LAUNCH, DAYS)
+
+
+def celsius(kelvin):
+    return np.asarray(kelvin) - 273.15
+
+
+def test_coldest_days_match_the_paper(year):
+    # "T_min(t) can be below the lower limit by as much as 9 °C" (ε_u = 0.05), "13 °C" (0.1).
+    coldest = celsius(year.t_min.min(axis=1))
+    assert coldest[0] == pytest.approx(-9.0, abs=0.5)
+    assert coldest[1] == pytest.approx(-13.0, abs=0.5)
+    # ε_u = 0.5: "substantially below the lower limit", all year.
+    assert celsius(year.t_min[2].max()) < -25.0
+
+
+def test_hottest_days_stay_inside_60_celsius(year):
+    hottest = celsius(year.t_max.max(axis=1))
+    assert np.all(hottest < 60.0)
+    assert hottest[0] > hottest[1] > hottest[2]
+
+
+def test_extremes_follow_beta(year):
+    # The coldest day is the day of smallest β; the warmest the day of largest β (β < ξ all year).
+    assert np.all(np.abs(year.beta) < ORBIT.eclipse_half_angle)
+    assert np.argmin(year.t_min[0]) == np.argmin(np.abs(year.beta))
+    assert np.argmax(year.t_max[0]) == np.argmax(np.abs(year.beta))
+
+
+def test_composition_equals_a_direct_solve_on_sample_days(year):
+    for day in (0, 35, 200, 308):
+        direct = ct.periodic_temperature(ct.libertad2(eps_u=0.1), ORBIT.radius, float(year.beta[day]))
+        assert year.t_min[1, day] == pytest.approx(direct.t_min, abs=0.05)
+        assert year.t_max[1, day] == pytest.approx(direct.t_max, abs=0.05)
+
+
+def test_beta_grid_holds_the_kink():
+    grid = ct.beta_grid(7110e3)
+    assert ct.CircularOrbit(7110e3).eclipse_half_angle in grid
+    assert grid[0] == 0.0 and grid[-1] == pytest.approx(np.pi / 2)
+
+
+def test_single_spacecraft_shapes():
+    one = ct.yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, [0.0, 10.0, 20.0])
+    assert one.t_min.shape == one.t_max.shape == (3,)
+    assert np.all(one.t_min < one.t_max)
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="days"):
+        ct.yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, [-1.0])
+    lopsided = ct.Spacecraft(tuple(
+        ct.Face(f.name, f.normal, f.area, 0.9 if f.name == "left" else f.absorptivity, f.emissivity, f.has_cells)
+        for f in ct.libertad2().faces))
+    with pytest.raises(ValueError, match="left and right"):
+        ct.yearly_extremes(lopsided, ORBIT, LAUNCH, [0.0])
