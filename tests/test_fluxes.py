@@ -66,3 +66,16 @@ def test_mirror_symmetry_of_beta():
     np.testing.assert_allclose(plus.total, minus.total, rtol=1e-10)
     np.testing.assert_allclose(plus.solar[:, 2], minus.solar[:, 4], rtol=1e-10)
     np.testing.assert_allclose(plus.albedo[:, 2], minus.albedo[:, 4], rtol=1e-8, atol=1e-12)
+
+
+@pytest.mark.parametrize("beta_deg", [0.0, 20.0, 45.0, 60.0, 63.0, 64.0, 80.0, -30.0])
+def test_eclipse_half_arc_matches_the_shadow_test(beta_deg):
+    beta = np.radians(beta_deg)
+    nu = np.linspace(0, 2 * np.pi, 200001)
+    shadow = ct.in_eclipse(beta, nu, R)
+    half = ct.eclipse_half_arc(R, beta)
+    assert shadow.mean() * np.pi == pytest.approx(half, abs=1e-4)
+    orbit = ct.CircularOrbit(R)
+    assert orbit.eclipse_duration(beta) == pytest.approx(2 * half / orbit.mean_motion, rel=1e-12)
+    if beta_deg == 0.0:
+        assert half == pytest.approx(orbit.eclipse_half_angle, rel=1e-12)

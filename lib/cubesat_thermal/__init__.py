@@ -10,7 +10,7 @@
 from .constants import ORBIT_RADIUS, HEAT_CAPACITY
 from .spacecraft import (Face, Spacecraft, libertad2, average_absorptivity, average_emissivity, effective_area,
                          operating_range)
-from .orbit import CircularOrbit, in_eclipse, sun_direction_local
+from .orbit import CircularOrbit, eclipse_half_arc, in_eclipse, sun_direction_local
 from .viewfactors import earth_ir_view_factor, albedo_view_factor
 from .fluxes import HeatLoads, LoadFactors, heat_loads, load_factors
 from .sun import julian_date, solar_vector, sun_mean_anomaly, sun_right_ascension_declination
@@ -23,7 +23,7 @@ __all__ = [
     "ORBIT_RADIUS", "HEAT_CAPACITY",
     "Face", "Spacecraft", "libertad2", "average_absorptivity", "average_emissivity", "effective_area",
     "operating_range",
-    "CircularOrbit", "in_eclipse", "sun_direction_local",
+    "CircularOrbit", "eclipse_half_arc", "in_eclipse", "sun_direction_local",
     "earth_ir_view_factor", "albedo_view_factor",
     "HeatLoads", "LoadFactors", "heat_loads", "load_factors",
     "julian_date", "solar_vector", "sun_mean_anomaly", "sun_right_ascension_declination", "beta_angle",

@@ -79,6 +79,11 @@ class CircularOrbit:
         Ω(t) = Ω₀ − Ω̇ t (Eq 43). Negative for i > 90°, so Ω grows: the node moves east."""
         return float(1.5 * k.EARTH_J2 * (k.EARTH_RADIUS / self.radius) ** 2 * self.mean_motion * np.cos(self.inclination))
 
+    def eclipse_duration(self, beta=0.0):
+        """Time spent in Earth's cylindrical shadow per orbit, s, at β (rad):
+        2 w / ω with w from :func:`eclipse_half_arc` (2ξ/ω at β = 0, zero for |β| ≥ ξ)."""
+        return 2.0 * eclipse_half_arc(self.radius, beta) / self.mean_motion
+
     def raan_at(self, t):
         """Ω(t) = Ω₀ − Ω̇ t (Eq 43), rad, for times t (s) since epoch."""
         return self.raan - self.nodal_regression_rate * np.asarray(t, dtype=float)
@@ -122,3 +127,18 @@ def in_eclipse(beta, true_anomaly, radius):
     nu = angles_1d("true_anomaly", true_anomaly)
     cos_xi = np.sqrt(1.0 - (k.EARTH_RADIUS / radius) ** 2)
     return np.cos(beta) * np.cos(nu) < -cos_xi
+
+
+def eclipse_half_arc(radius, beta):
+    """Half the eclipse arc in true anomaly, rad, for the orbit radius R (m) and β (rad):
+    the shadow is π − w < ν < π + w with cos w = cos ξ / cos β (from
+    cos β cos ν < −cos ξ), w = ξ at β = 0 (Eq 4), and w = 0 (no eclipse) for |β| ≥ ξ.
+    Vectorised over β."""
+    radius = check_radius(radius)
+    beta = check_beta(beta)
+    cos_xi = np.sqrt(1.0 - (k.EARTH_RADIUS / radius) ** 2)
+    cos_beta = np.cos(beta)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(cos_beta > cos_xi, cos_xi / np.where(cos_beta > 0, cos_beta, 1.0), 1.0)
+    half = np.arccos(np.clip(ratio, -1.0, 1.0))
+    return float(half) if half.ndim == 0 else half

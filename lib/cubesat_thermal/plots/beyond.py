@@ -1,0 +1,3 @@
+"""Figures of a chapter (filled in with the chapter)."""
+
+__all__ = []
