@@ -37,6 +37,11 @@ sphinx:
       "@jupyter-widgets/html-manager/dist/embed-amd.js": {}
     bibtex_reference_style: author_year
     numfig: true
+    nitpicky: true
+    # The library's API is documented in its docstrings, not in the book: Python
+    # cross-references render as code without a target.
+    nitpick_ignore_regex:
+      - ["py:.*", ".*"]
     math_numfig: true
     math_eqref_format: "Eq. {number}"
     nb_merge_streams: true
