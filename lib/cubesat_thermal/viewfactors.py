@@ -45,23 +45,17 @@ def earth_ir_view_factor(tilt, radius):
     """
     tilt = in_range("tilt", tilt, 0.0, np.pi, unit="rad")
     h = check_radius(radius) / k.EARTH_RADIUS
-    eta = np.arcsin(1.0 / h)
+    eta = np.arcsin(1.0 / h)                      # angular radius of the Earth's disk
     root = np.sqrt(h * h - 1.0)
-    c, s = np.cos(tilt), np.sin(tilt)
-    full = tilt <= np.pi / 2 - eta
-    none = tilt >= np.pi / 2 + eta
-    part = ~(full | none)
-    out = np.where(full, c / (h * h), 0.0)
-    if np.any(part):
-        cp, sp = c[part] if c.ndim else c, s[part] if s.ndim else s
-        partial = (0.5 - np.arcsin(np.clip(root / (h * sp), -1.0, 1.0)) / np.pi
-                   + (cp * np.arccos(np.clip(-root * cp / sp, -1.0, 1.0))
-                      - root * np.sqrt(np.clip(1.0 - h * h * cp * cp, 0.0, None))) / (np.pi * h * h))
-        if out.ndim:
-            out[part] = partial
-        else:
-            out = np.asarray(partial)
-    return out
+    t = np.atleast_1d(tilt)
+    c, s = np.cos(t), np.sin(t)
+    out = np.where(t <= np.pi / 2 - eta, c / (h * h), 0.0)
+    part = (t > np.pi / 2 - eta) & (t < np.pi / 2 + eta)
+    cp, sp = c[part], s[part]
+    out[part] = (0.5 - np.arcsin(np.clip(root / (h * sp), -1.0, 1.0)) / np.pi
+                 + (cp * np.arccos(np.clip(-root * cp / sp, -1.0, 1.0))
+                    - root * np.sqrt(np.clip(1.0 - h * h * cp * cp, 0.0, None))) / (np.pi * h * h))
+    return out.reshape(tilt.shape)
 
 
 def _geometric_mesh(d, theta_max):
