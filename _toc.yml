@@ -10,6 +10,7 @@ parts:
       - file: notebooks/00-libertad-2
       - file: notebooks/01-single-node-model
       - file: notebooks/02-direct-solar
+      - file: notebooks/03-earth-infrared
       - file: notebooks/04-albedo
   - caption: Back matter
     chapters:
