@@ -12,6 +12,8 @@ parts:
       - file: notebooks/02-direct-solar
       - file: notebooks/03-earth-infrared
       - file: notebooks/04-albedo
+      - file: notebooks/08-orbit-and-sun
+      - file: notebooks/09-beta-year
   - caption: Back matter
     chapters:
       - file: book/errata

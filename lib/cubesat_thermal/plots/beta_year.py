@@ -1,3 +1,365 @@
-"""Figures of a chapter (filled in with the chapter)."""
+"""Figures of chapter 09, the β angle over a year: β(t) for the paper's orbit (Fig 13),
+what drives its shape, the polar orbits seen from the pole (Fig 14), and the check that
+any circular orbit loads the satellite like a polar one with the same β.
 
-__all__ = []
+>>> from datetime import datetime
+>>> import numpy as np
+>>> import cubesat_thermal as ct
+>>> from cubesat_thermal.plots import beta_year_summary
+>>> orbit = ct.CircularOrbit(7110e3, inclination=np.radians(98), raan=np.radians(184))
+>>> s = beta_year_summary(np.arange(0.0, 365.05, 0.1), orbit, datetime(2019, 4, 19))
+>>> round(float(np.degrees(s["beta_min"])), 1), round(float(s["day_min"]))
+(18.5, 35)
+>>> round(float(np.degrees(s["beta_max"])), 1), round(float(s["day_max"]))
+(38.5, 308)
+>>> s["eclipse_free_days"]
+0.0
+
+β itself always comes from :func:`~cubesat_thermal.seasons.beta_angle` (Eqs 41-45).
+:func:`beta_contributions` recomputes sin β = ŝ · l̂ with one ingredient held still (the
+Sun's declination, or the angle between the node and the Sun, or the node itself), a
+what-if for the figure that takes β apart; its unmodified curve equals ``beta_angle``.
+"""
+
+import datetime as _dt
+
+import numpy as np
+from matplotlib.patches import Arc, Circle, Rectangle
+
+from .. import constants as k
+from ..orbit import CircularOrbit, orbit_normal
+from ..seasons import beta_angle
+from ..sun import julian_date, sun_right_ascension_declination
+from .style import SOURCE_COLORS, SOURCE_LABELS, TALL, WIDE, new_figure
+
+__all__ = ["beta_year_summary", "eclipse_free_spans", "beta_contributions", "beta_year_figure",
+           "beta_decomposition_figure", "polar_orbits_figure", "orbit_equivalence_figure"]
+
+BETA_COLOR = "#222222"
+XI_COLOR = "#b23a48"
+FREE_COLOR = "#f3e3b3"          # the band of β where the orbit sees no eclipse
+SUN_COLOR = "#d98c00"
+EARTH_COLOR = "#c9d6e3"          # the paper's light-grey disk, tinted
+SHADOW_COLOR = "0.35"            # the paper's dark-grey eclipse zone
+REFERENCE_COLOR = "0.55"
+
+_MONTHS = ("Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec")
+
+
+def eclipse_free_spans(days, beta, radius):
+    """The stretches of ``days`` (1-D, increasing, days) on which |β| ≥ ξ, so that the orbit
+    of radius ``radius`` (m) never enters Earth's shadow: a list of (first, last) days. A
+    sample counts for the half-intervals either side of it, so the lengths add up to the
+    eclipse-free time to within a sampling step."""
+    days = np.asarray(days, dtype=float)
+    xi = CircularOrbit(radius).eclipse_half_angle
+    free = np.abs(np.asarray(beta, dtype=float)) >= xi
+    if not free.any():
+        return []
+    edges = np.concatenate([[days[0]], 0.5 * (days[1:] + days[:-1]), [days[-1]]])
+    change = np.diff(np.concatenate([[0], free.astype(int), [0]]))
+    starts, stops = np.nonzero(change == 1)[0], np.nonzero(change == -1)[0]
+    return [(float(edges[a]), float(edges[b])) for a, b in zip(starts, stops)]
+
+
+def beta_year_summary(days, orbit, launch):
+    """β(t) over ``days`` (days after ``launch``, 1-D) for ``orbit`` (a CircularOrbit,
+    raan = Ω₀ at launch) and the numbers the chapter quotes, SI: ``days``, ``beta`` (rad,
+    from :func:`beta_angle`), ``beta_min``/``beta_max`` (rad) and ``day_min``/``day_max``
+    (days after launch, the first sample where each is reached), ``xi`` (ξ, rad),
+    ``eclipse_free`` (the spans of :func:`eclipse_free_spans`), ``eclipse_free_days``
+    (their total length, days) and ``node_rate`` (dΩ/dt = −Ω̇ of Eq 43, rad/s; positive
+    is eastward)."""
+    days = np.asarray(days, dtype=float)
+    beta = np.asarray(beta_angle(days, orbit, launch), dtype=float)
+    if beta.ndim != 1 or beta.size < 2:
+        raise ValueError(f"days must be a 1-D array of at least two days, got shape {beta.shape}")
+    low, high = int(np.argmin(beta)), int(np.argmax(beta))
+    spans = eclipse_free_spans(days, beta, orbit.radius)
+    return {
+        "days": days,
+        "beta": beta,
+        "beta_min": float(beta[low]),
+        "day_min": float(days[low]),
+        "beta_max": float(beta[high]),
+        "day_max": float(days[high]),
+        "xi": orbit.eclipse_half_angle,
+        "eclipse_free": spans,
+        "eclipse_free_days": float(sum(b - a for a, b in spans)),
+        "node_rate": -orbit.nodal_regression_rate,
+    }
+
+
+def beta_contributions(orbit, launch, days):
+    """β(t) taken apart, rad, each shaped like ``days`` (days after ``launch``).
+
+    sin β = ŝ · l̂ with ŝ from Eq 45 and l̂ from Eq 42 works out to
+    sin β = cos δ_s sin i sin(Ω − Ω_s) + sin δ_s cos i: the orbit's inclination, the
+    angle Ω − Ω_s between the ascending node and the Sun's right ascension, and the Sun's
+    declination δ_s. Returned (a dict):
+
+    ``beta``: all of it, as :func:`beta_angle`; ``no_declination``: δ_s held at 0, so
+    only Ω − Ω_s moves; ``no_node_drift``: Ω − Ω_s held at its launch value, so only δ_s
+    moves; ``fixed_node``: Ω held at Ω₀ (no J₂ regression) while the Sun goes round;
+    ``node_sun_angle``: Ω − Ω_s (rad, unwrapped); ``declination``: δ_s (rad);
+    ``sun_right_ascension``: Ω_s (rad); ``raan``: Ω(t) (rad).
+    """
+    if not isinstance(orbit, CircularOrbit):
+        raise ValueError(f"orbit must be a CircularOrbit, got {orbit!r}")
+    days = np.asarray(days, dtype=float)
+    beta = beta_angle(days, orbit, launch)          # validates days and launch
+    right_ascension, declination = sun_right_ascension_declination(julian_date(launch) + days)
+    raan = orbit.raan_at(days * k.SECONDS_PER_DAY)
+    inclination = orbit.inclination
+
+    def sine_beta(raan, right_ascension, declination):
+        sun = np.stack([np.cos(declination) * np.cos(right_ascension),
+                        np.cos(declination) * np.sin(right_ascension), np.sin(declination)], axis=-1)
+        return np.arcsin(np.clip(np.sum(sun * orbit_normal(inclination, raan), axis=-1), -1.0, 1.0))
+
+    angle = np.unwrap(np.ravel(raan - right_ascension)).reshape(days.shape)
+    start = float(np.ravel(angle)[0]) if angle.size else 0.0
+    return {
+        "beta": beta,
+        "no_declination": sine_beta(raan, right_ascension, np.zeros_like(declination)),
+        "no_node_drift": sine_beta(np.full_like(angle, start), np.zeros_like(angle), declination),
+        "fixed_node": sine_beta(np.full_like(raan, orbit.raan), right_ascension, declination),
+        "node_sun_angle": angle,
+        "declination": declination,
+        "sun_right_ascension": right_ascension,
+        "raan": raan,
+    }
+
+
+def _month_axis(ax, launch, days):
+    """A top axis with the first of each month (the year under January)."""
+    start = launch.replace(tzinfo=None) if isinstance(launch, _dt.datetime) else launch
+    first, last = float(np.min(days)), float(np.max(days))
+    ticks, labels = [], []
+    month = _dt.datetime(start.year, start.month, 1)
+    while True:
+        offset = (month - start).total_seconds() / k.SECONDS_PER_DAY
+        if offset > last:
+            break
+        if offset >= first:
+            ticks.append(offset)
+            name = _MONTHS[month.month - 1]
+            labels.append(f"{name}\n{month.year}" if month.month == 1 or not labels else name)
+        month = _dt.datetime(month.year + (month.month == 12), month.month % 12 + 1, 1)
+    top = ax.secondary_xaxis("top")
+    top.set_xticks(ticks)
+    top.set_xticklabels(labels, fontsize=8)
+    top.tick_params(length=3)
+    return top
+
+
+def _launch_text(launch):
+    return f"{launch:%Y-%m-%d %H:%M} UTC" if isinstance(launch, _dt.datetime) else str(launch)
+
+
+def draw_beta_year(ax, summary, launch, reference=None, ylim=None, marks=True, months=True):
+    """β(t) of a :func:`beta_year_summary` on ``ax``, in degrees against days after
+    launch: the curve (drawn thick and red where |β| ≥ ξ, on the days without eclipse),
+    the eclipse limits ±ξ with the eclipse-free bands shaded, and the minimum and maximum
+    marked. ``reference`` an optional (days, β rad, label) drawn
+    dashed beneath."""
+    days, beta = summary["days"], np.degrees(summary["beta"])
+    xi = np.degrees(summary["xi"])
+    if ylim is None:
+        low = min(0.0, beta.min() - 5.0)
+        high = max(xi + 6.0, beta.max() + 6.0)
+        ylim = (-90.0 if low < -xi else low, 90.0 if high > 90 else high)
+    for sign in (1, -1):
+        edge = sign * xi
+        if ylim[0] <= edge <= ylim[1]:
+            ax.axhline(edge, color=XI_COLOR, lw=1.2, ls="--",
+                       label=(rf"$\xi$ = {xi:.1f}°: no eclipse for |$\beta$| ≥ $\xi$" if sign == 1 else None))
+            ax.axhspan(edge, sign * 90.0, color=FREE_COLOR, lw=0, zorder=0)
+    if reference is not None:
+        ref_days, ref_beta, ref_label = reference
+        ax.plot(ref_days, np.degrees(ref_beta), color=REFERENCE_COLOR, lw=1.2, ls=(0, (4, 2)), label=ref_label)
+    ax.plot(days, beta, color=BETA_COLOR, lw=2, label=r"$\beta(t)$")
+    if summary["eclipse_free"]:
+        ax.plot(days, np.where(np.abs(beta) >= xi, beta, np.nan), color=XI_COLOR, lw=3.2,
+                label="no eclipse on these days")
+    if marks:
+        span = days[-1] - days[0]
+        for key, day_key, word, color in (("beta_min", "day_min", "min", "#3a78c2"),
+                                          ("beta_max", "day_max", "max", XI_COLOR)):
+            value, day = np.degrees(summary[key]), summary[day_key]
+            # The label goes above the max and below the min, unless that leaves the axes.
+            height = ylim[1] - ylim[0]
+            above = value < ylim[1] - 0.12 * height if word == "max" else value < ylim[0] + 0.12 * height
+            ha = "left" if day < days[0] + 0.12 * span else "right" if day > days[-1] - 0.12 * span else "center"
+            ax.plot(day, value, "o", color=color, ms=6, zorder=5, clip_on=False)
+            ax.annotate(f"{word} {value:.1f}° on day {day:.0f}", (day, value), xytext=(0, 9 if above else -9),
+                        textcoords="offset points", ha=ha, va="bottom" if above else "top", fontsize=9)
+    ax.set_xlim(days[0], days[-1])
+    ax.set_ylim(*ylim)
+    ax.set_xlabel(f"days since launch ({_launch_text(launch)})")
+    ax.set_ylabel(r"$\beta$ (°)")
+    if months and isinstance(launch, _dt.datetime):
+        _month_axis(ax, launch, days)
+    return ax
+
+
+def beta_year_figure(orbit, launch, days):
+    """Fig 13: β(t) (Eqs 41-45, :func:`beta_angle`) over ``days`` (days after ``launch``, a
+    UTC datetime) for ``orbit`` (its raan is Ω₀ at launch), in degrees, with the minimum
+    and maximum marked and the eclipse limit ξ (Eq 4) as a reference line: above it the
+    orbit sees no eclipse."""
+    summary = beta_year_summary(days, orbit, launch)
+    fig, ax = new_figure(WIDE)
+    draw_beta_year(ax, summary, launch)
+    ax.set_title(rf"$\beta$ angle over the mission: R = {orbit.radius / 1e3:.0f} km, "
+                 rf"i = {np.degrees(orbit.inclination):.1f}°, $\Omega_0$ = {np.degrees(orbit.raan):.1f}°",
+                 fontsize=10)
+    ax.legend(loc="upper left", fontsize=9)
+    return fig
+
+
+def beta_decomposition_figure(orbit, launch, days):
+    """What shapes β(t), three panels against days after launch. (a) The two angles β
+    depends on besides i: Ω − Ω_s (the node's angle from the Sun, drifting by Ω̇ − Ω̇_s)
+    and the Sun's declination δ_s. (b) β, β with δ_s held at 0 (node drift only) and β
+    with Ω − Ω_s held at its launch value (declination only). (c) β against what it
+    would be if the node stayed put (no J₂ regression). Degrees throughout."""
+    parts = beta_contributions(orbit, launch, days)
+    fig, axes = new_figure((7.0, 7.6), nrows=3, ncols=1, sharex=True)
+    ax = axes[0]
+    angle = np.degrees(parts["node_sun_angle"])
+    ax.plot(days, angle, color="#4e79a7", lw=2, label=r"$\Omega - \Omega_s$ (left scale)")
+    ax.set_ylabel(r"$\Omega - \Omega_s$ (°)", color="#4e79a7")
+    right = ax.twinx()
+    right.plot(days, np.degrees(parts["declination"]), color=SUN_COLOR, lw=2, label=r"$\delta_s$ (right scale)")
+    right.set_ylabel(r"Sun's declination $\delta_s$ (°)", color=SUN_COLOR)
+    right.set_ylim(-26, 26)
+    right.spines[["top"]].set_visible(False)
+    handles = ax.get_legend_handles_labels()[0] + right.get_legend_handles_labels()[0]
+    ax.legend(handles, [h.get_label() for h in handles], loc="lower left", fontsize=8)
+    ax.set_title(r"(a) the two angles in sin $\beta$ = cos $\delta_s$ sin $i$ sin($\Omega - \Omega_s$) + "
+                 r"sin $\delta_s$ cos $i$", fontsize=9)
+
+    ax = axes[1]
+    ax.plot(days, np.degrees(parts["beta"]), color=BETA_COLOR, lw=2.2, label=r"$\beta$ (both effects)")
+    ax.plot(days, np.degrees(parts["no_declination"]), color="#4e79a7", lw=1.5, ls="--",
+            label=r"$\delta_s$ held at 0: node drift only")
+    ax.plot(days, np.degrees(parts["no_node_drift"]), color=SUN_COLOR, lw=1.5, ls="-.",
+            label=r"$\Omega - \Omega_s$ held at launch: declination only")
+    ax.set_ylabel(r"$\beta$ (°)")
+    ax.legend(loc="upper left", fontsize=8, ncols=1)
+    ax.set_title(r"(b) $\beta$ and its two parts", fontsize=9)
+
+    ax = axes[2]
+    xi = np.degrees(orbit.eclipse_half_angle)
+    ax.axhspan(xi, 90, color=FREE_COLOR, lw=0, zorder=0)
+    ax.axhspan(-90, -xi, color=FREE_COLOR, lw=0, zorder=0)
+    ax.axhline(xi, color=XI_COLOR, lw=1, ls="--", label=rf"$\pm\xi$ = ±{xi:.1f}°")
+    ax.axhline(-xi, color=XI_COLOR, lw=1, ls="--")
+    ax.plot(days, np.degrees(parts["fixed_node"]), color="0.5", lw=1.5, ls="--",
+            label=r"node held at $\Omega_0$ (no $J_2$ drift)")
+    ax.plot(days, np.degrees(parts["beta"]), color=BETA_COLOR, lw=2.2, label=r"$\beta$ with the drift")
+    ax.set_ylim(-90, 90)
+    ax.set_yticks(np.arange(-90, 91, 30))
+    ax.set_ylabel(r"$\beta$ (°)")
+    ax.set_xlabel(f"days since launch ({_launch_text(launch)})")
+    ax.set_xlim(days[0], days[-1])
+    ax.legend(loc="lower left", fontsize=8)
+    ax.set_title("(c) without nodal regression the Sun would sweep through the orbit plane", fontsize=9)
+    return fig
+
+
+def _polar_panel(ax, beta, radius, extent):
+    re = k.EARTH_RADIUS / 1e3
+    r = radius / 1e3
+    ax.add_patch(Rectangle((-extent, -re), extent, 2 * re, color=SHADOW_COLOR, lw=0, zorder=1))
+    ax.add_patch(Circle((0, 0), re, facecolor=EARTH_COLOR, edgecolor="0.3", lw=0.8, zorder=2))
+    # The lit half of the disk, towards the Sun (+u1), a little lighter.
+    ax.add_patch(Arc((0, 0), 2 * re, 2 * re, theta1=-90, theta2=90, color=SUN_COLOR, lw=1.5, zorder=3))
+    node = np.array([np.cos(beta), np.sin(beta)])
+    ax.plot([-r * node[0], r * node[0]], [-r * node[1], r * node[1]], color="k", lw=3.2, zorder=4,
+            solid_capstyle="round")
+    # Orbit normal l = sin Ω u1 − cos Ω u2 for i = 90°.
+    normal = np.array([np.sin(beta), -np.cos(beta)])
+    ax.annotate("", xy=0.55 * r * normal, xytext=(0, 0), zorder=6,
+                arrowprops={"arrowstyle": "-|>", "color": "#3a78c2", "lw": 1.4})
+    ax.text(*(0.62 * r * normal + np.array([250, 0])), r"$\hat l$", color="#3a78c2", fontsize=11,
+            ha="left", va="center", zorder=6)
+    # The Sun direction and the angle Ω = β from it, measured outside the disk.
+    ax.annotate("", xy=(0.99 * extent, 0.0), xytext=(1.04 * r, 0), zorder=6,
+                arrowprops={"arrowstyle": "-|>", "color": SUN_COLOR, "lw": 1.8})
+    ax.text(0.99 * extent, -350, "Sun", color=SUN_COLOR, ha="right", va="top", fontsize=9)
+    deg = np.degrees(beta)
+    if deg > 0.5:
+        reach = 1.17 * r
+        ax.plot([r * node[0], reach * node[0]], [r * node[1], reach * node[1]], color="k", lw=0.8, ls=":",
+                zorder=4)
+        ax.add_patch(Arc((0, 0), 2 * 1.12 * r, 2 * 1.12 * r, theta1=0, theta2=deg, color="k", lw=1.0, zorder=5))
+        mid = np.radians(deg / 2)
+        ax.text(1.16 * r * np.cos(mid), 1.16 * r * np.sin(mid), r"$\Omega$", fontsize=10, ha="left",
+                va="bottom", zorder=6)
+    ax.set_xlim(-extent, extent)
+    ax.set_ylim(-extent, extent)
+    ax.set_aspect("equal")
+    ax.set_xlabel(r"$X$ along $\hat u_1$ (10$^3$ km)")
+    ticks = np.arange(-8000, 8001, 4000)
+    ax.set_xticks(ticks, [f"{t / 1e3:.0f}" for t in ticks])
+    ax.set_yticks(ticks, [f"{t / 1e3:.0f}" for t in ticks])
+    ax.grid(False)
+    ax.set_title(rf"$\beta = \Omega$ = {deg:.0f}°", fontsize=10)
+
+
+def polar_orbits_figure(betas, radius=k.ORBIT_RADIUS):
+    """Fig 14: polar orbits (i = 90°) of radius ``radius`` (m) seen from above the North
+    Pole (along û₃), one panel per β in ``betas`` (rad, 0 ≤ β ≤ π/2). The Sun is along û₁,
+    so the orbit plane, which contains û₃ and the ascending node at RAAN Ω, shows as a line
+    through the Earth at the angle Ω from the Sun, and β = Ω (sin β = ŝ·l̂ with
+    l̂ = sin Ω û₁ − cos Ω û₂). Earth's disk, the eclipse zone behind it (the shadow
+    cylinder, a band of width 2R_E), the orbit normal l̂ and the Sun's direction drawn;
+    axes in thousands of km."""
+    betas = np.atleast_1d(np.asarray(betas, dtype=float))
+    if np.any(betas < 0) or np.any(betas > np.pi / 2 + 1e-12):
+        raise ValueError(f"betas must lie in [0, pi/2] rad for the polar orbits of Fig 14, got {betas!r}")
+    fig, axes = new_figure((2.9 * len(betas) + 0.4, 3.6), nrows=1, ncols=len(betas))
+    extent = 1.3 * radius / 1e3
+    for ax, beta in zip(np.atleast_1d(axes), betas):
+        _polar_panel(ax, float(beta), radius, extent)
+    np.atleast_1d(axes)[0].set_ylabel(r"$Y$ along $\hat u_2$ (10$^3$ km)")
+    return fig
+
+
+def orbit_equivalence_figure(direct, library, shift, title=""):
+    """Heat loads of one orbit computed two ways (:class:`~cubesat_thermal.fluxes.HeatLoads`
+    totals, W). ``direct``: from the true geometry in the geocentric equatorial frame,
+    its ``true_anomaly`` holding the argument of latitude u (rad, from the ascending
+    node); ``library``: :func:`heat_loads` at the orbit's β against ν (rad, from the orbit
+    point nearest the Sun); ``shift``: u₀, the argument of latitude of that point (rad).
+    Left: each against its own angle; right: the direct loads against u − u₀ on the
+    library's curves."""
+    fig, axes = new_figure((7.6, 4.1), nrows=1, ncols=2, sharey=True)
+    u = np.degrees(np.asarray(direct.true_anomaly))
+    nu = np.degrees(np.asarray(library.true_anomaly))
+    shifted = np.mod(u - np.degrees(shift), 360.0)
+    sources = [("solar", lambda h: h.solar.sum(1)), ("albedo", lambda h: h.albedo.sum(1)),
+               ("earth_ir", lambda h: h.earth_ir.sum(1)), ("total", lambda h: h.total)]
+    for name, pick in sources:
+        color = SOURCE_COLORS[name]
+        axes[0].plot(nu, pick(library), color=color, lw=1.8, label=SOURCE_LABELS[name])
+        axes[0].plot(u, pick(direct), "o", ms=2.8, color=color, mfc="none", mew=0.8)
+        order = np.argsort(shifted)
+        axes[1].plot(nu, pick(library), color=color, lw=1.8)
+        axes[1].plot(shifted[order], pick(direct)[order], "o", ms=2.8, color=color, mfc="none", mew=0.8)
+    axes[0].plot([], [], "o", ms=3, color="0.3", mfc="none", label="direct, in the GECS")
+    axes[0].plot([], [], "-", color="0.3", label=r"heat_loads at $\beta$")
+    axes[0].set_xlabel(r"lines: $\nu$ (°);  circles: $u$ from the node (°)")
+    axes[1].set_xlabel(r"$\nu$ and $u - u_0$ (°)")
+    axes[0].set_ylabel("heat absorbed (W)")
+    axes[0].set_title("each against its own angle", fontsize=9)
+    axes[1].set_title(rf"circles shifted by $u_0$ = {np.degrees(shift):.1f}°", fontsize=9)
+    for ax in axes:
+        ax.set_xlim(0, 360)
+        ax.set_xticks(np.arange(0, 361, 90))
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=8)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    return fig
