@@ -1,3 +1,245 @@
-"""Figures of a chapter (filled in with the chapter)."""
+"""The temperature over an orbit (chapter 05): the heat load Q_tot(ν) that drives Eq 1,
+the transients from several initial temperatures (Fig 8) with the split points of the
+paper's split-interval solve, their approach to the periodic state, and the periodic
+solution beside the transient after many periods.
 
-__all__ = []
+>>> import numpy as np
+>>> import cubesat_thermal as ct
+>>> from cubesat_thermal import plots
+>>> load = ct.orbit_heat_load(ct.libertad2(), ct.ORBIT_RADIUS, 0.0)
+>>> fig = plots.heat_load_figure(load)
+>>> [round(float(x), 2) for x in np.degrees(load.breakpoints)]
+[0.0, 90.0, 116.23, 243.77, 270.0, 360.0]
+
+Everything arrives in SI (s, K, W, rad) as the library returns it; the axes speak
+degrees of true anomaly, orbital periods, minutes and °C (with K on a second axis).
+"""
+
+import numpy as np
+
+from ..units import celsius, minutes
+from .solar import eclipse_arc_degrees
+from .style import ECLIPSE_COLOR, SOURCE_COLORS, SOURCE_LABELS, TALL, WIDE, degree_axis, new_figure, shade_eclipse
+
+__all__ = ["heat_load_figure", "transients_figure", "convergence_figure", "periodic_vs_transient_figure",
+           "split_labels"]
+
+#: Samples of ν per degree on each piece between breakpoints, for smooth curves.
+SAMPLES_PER_DEGREE = 4
+
+#: Line colours of the transients, coldest start first.
+_RUN_COLORS = ("#3a78c2", "#59a14f", "#222222", "#d98c00", "#b23a48", "#b07aa1", "#76b7b2", "#4e79a7")
+
+PERIODIC_COLOR = "0.45"
+
+
+def split_labels(breakpoints, eclipse_half_angle):
+    """Names of the split points of one period, as the paper writes them: 0°, 90°,
+    180° − ξ, 180° + ξ, 270°, 360° at β = 0; any other breakpoint by its degrees.
+    ``breakpoints`` rad (from :func:`~cubesat_thermal.thermal.load_breakpoints`),
+    ``eclipse_half_angle`` ξ rad."""
+    xi = float(eclipse_half_angle)
+    named = {0.0: "0°", np.pi / 2: "90°", np.pi - xi: "180° − ξ", np.pi + xi: "180° + ξ",
+             1.5 * np.pi: "270°", 2.0 * np.pi: "360°"}
+    labels = []
+    for b in np.asarray(breakpoints, dtype=float):
+        match = [text for angle, text in named.items() if abs(angle - b) < 1e-9]
+        labels.append(match[0] if match else f"{np.degrees(b):.1f}°")
+    return labels
+
+
+def _minus(text):
+    """Typographic minus signs in a label."""
+    return text.replace("-", "\u2212")
+
+
+def _name_line(ax, x, y, text, index, transform, last=False):
+    """Name a vertical line just above the axes: alternately left and right of it, so
+    that the names of close lines (90° and 180° − ξ) do not collide."""
+    right = index % 2 == 1 and not last
+    ax.text(x, y, (" " + text) if right else (text + " "), ha="left" if right else "right", va="bottom",
+            fontsize=8, color="0.25", transform=transform)
+
+
+def _pieces(load):
+    """ν (rad) sampled piece by piece, with each piece's one-sided solar load at its ends,
+    so that a jump of Q_S at a breakpoint is drawn as a vertical step."""
+    nus, solar = [], []
+    for j, (a, b) in enumerate(zip(load.breakpoints[:-1], load.breakpoints[1:])):
+        n = max(2, int(np.ceil(np.degrees(b - a) * SAMPLES_PER_DEGREE)) + 1)
+        nu = np.linspace(a, b, n)
+        nus.append(nu)
+        solar.append(load.solar(nu, piece=np.full(n, j)))
+    return np.concatenate(nus), np.concatenate(solar)
+
+
+def heat_load_figure(load, eclipse_half_angle=None):
+    """Q_S(ν), Q_alb(ν), Q_E and their sum Q_tot(ν) (Eq 3), W, against the true anomaly
+    ν in degrees, for one :class:`~cubesat_thermal.thermal.OrbitHeatLoad` (the solid
+    line of the paper's Fig 9a is Q_tot). The eclipse is shaded and the breakpoints
+    where Q_tot or its slope jumps, the split points of the transient solve, are drawn
+    as dotted lines and named (0°, 90°, 180° ∓ ξ, 270° at β = 0; pass the eclipse
+    half-angle ξ, rad, to name them so)."""
+    nu, solar = _pieces(load)
+    albedo = load.albedo(nu)
+    earth_ir = np.full_like(nu, load.earth_ir)
+    total = solar + albedo + earth_ir
+    deg = np.degrees(nu)
+    fig, ax = new_figure((7.6, 3.9))
+    arc = eclipse_arc_degrees(load.radius, load.beta)
+    if arc is not None:
+        shade_eclipse(ax, *arc, label=rf"eclipse ({arc[0]:.1f}° to {arc[1]:.1f}°)")
+    for name, values, style in (("solar", solar, "-"), ("albedo", albedo, "--"), ("earth_ir", earth_ir, "-."),
+                                ("total", total, "-")):
+        ax.plot(deg, values, ls=style, lw=2.2 if name == "total" else 1.6, color=SOURCE_COLORS[name],
+                label=SOURCE_LABELS[name])
+    ax.axhline(load.mean, color=SOURCE_COLORS["total"], lw=0.9, ls=":",
+               label=rf"orbit mean $Q_0$ = {load.mean:.2f} W")
+    top = 1.16 * total.max()
+    labels = (split_labels(load.breakpoints, eclipse_half_angle) if eclipse_half_angle is not None
+              else [f"{np.degrees(b):.1f}°" for b in load.breakpoints])
+    for i, (b, text) in enumerate(zip(load.breakpoints[1:-1], labels[1:-1])):
+        ax.axvline(np.degrees(b), color="0.35", ls=":", lw=1.0)
+        _name_line(ax, np.degrees(b), top, text, i, transform=ax.transData)
+    degree_axis(ax)
+    ax.set_ylim(0, top)
+    ax.set_ylabel("heat absorbed (W)")
+    ax.set_title(rf"Heat loads on Libertad 2, $\beta$ = {np.degrees(load.beta):.0f}°", pad=16)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return fig
+
+
+def _kelvin_axis(ax):
+    """A right-hand axis in K beside a left-hand axis in °C."""
+    right = ax.secondary_yaxis("right", functions=(lambda c: c + 273.15, lambda t: t - 273.15))
+    right.set_ylabel("T (K)")
+    return right
+
+
+def _shade_eclipses(ax, load, periods):
+    """Grey bands over the eclipse of each period, on an axis in orbital periods."""
+    arc = eclipse_arc_degrees(load.radius, load.beta)
+    if arc is None:
+        return
+    for n in range(int(np.ceil(periods))):
+        ax.axvspan(n + arc[0] / 360.0, n + arc[1] / 360.0, color=ECLIPSE_COLOR, lw=0, zorder=0,
+                   label="eclipse" if n == 0 else None)
+
+
+def transients_figure(runs, periodic, load, eclipse_half_angle=None, zoom=True):
+    """Fig 8: T(t) in °C (K on the right) against time in orbital periods, one line per
+    initial temperature, and the periodic solution (grey dashed) they all approach.
+
+    ``runs`` maps T(0) (K) to ``(times, temperatures)`` (s, K) from
+    :func:`~cubesat_thermal.thermal.transient_temperature`; ``periodic`` a
+    :class:`~cubesat_thermal.thermal.PeriodicTemperature`; ``load`` the
+    :class:`~cubesat_thermal.thermal.OrbitHeatLoad` whose breakpoints are the split
+    points, drawn as dotted lines over the first period. With ``zoom`` a second panel
+    shows the first period alone with the split points named (pass ξ, rad, as
+    ``eclipse_half_angle`` to name them 180° ∓ ξ)."""
+    if not runs:
+        raise ValueError("runs must map at least one initial temperature (K) to its (times, temperatures)")
+    period = load.period
+    span = max(np.asarray(t)[-1] for t, _ in runs.values()) / period
+    fig, axes = new_figure((7.6, 6.4) if zoom else (7.6, 3.8), nrows=2 if zoom else 1, squeeze=False,
+                           height_ratios=[1.25, 1.0] if zoom else None)
+    axes = axes[:, 0]
+    grid = np.linspace(0.0, span * period, int(span * 240) + 1)
+    reference = celsius(periodic.temperature_at(grid))
+    order = sorted(runs, key=float)
+    labels = (split_labels(load.breakpoints, eclipse_half_angle) if eclipse_half_angle is not None
+              else [f"{np.degrees(b):.1f}°" for b in load.breakpoints])
+    for panel, ax in enumerate(axes):
+        last = span if panel == 0 else 1.0
+        _shade_eclipses(ax, load, last)
+        for start, color in zip(order, _RUN_COLORS * 4):
+            t, temp = runs[start]
+            t = np.asarray(t) / period
+            keep = t <= last + 1e-12
+            ax.plot(t[keep], celsius(np.asarray(temp)[keep]), color=color, lw=1.6,
+                    label=_minus(f"T(0) = {float(start):.0f} K ({celsius(float(start)):.0f} °C)"))
+        keep = grid / period <= last + 1e-12
+        ax.plot(grid[keep] / period, reference[keep], color=PERIODIC_COLOR, lw=1.2, ls="--",
+                label="periodic solution")
+        for j, b in enumerate(load.breakpoints[1:], start=1):
+            ax.axvline(b / (2 * np.pi), color="0.3", ls=":", lw=0.9,
+                       label="split points, first period" if j == 1 else None)
+        ax.set_xlim(0.0, last)
+        ax.set_ylabel("T (°C)")
+        _kelvin_axis(ax)
+    top = axes[0]
+    top.set_xlabel(rf"time $t/P$ (orbital periods, $P$ = {minutes(period):.1f} min)")
+    top.set_title("Temperature of Libertad 2 from several initial temperatures")
+    top.legend(loc="upper left", bbox_to_anchor=(1.13, 1.0), fontsize=8)
+    if zoom:
+        ax = axes[1]
+        low, high = ax.get_ylim()
+        for i, (b, text) in enumerate(zip(load.breakpoints[1:], labels[1:])):
+            _name_line(ax, b / (2 * np.pi), high, text, i, transform=ax.transData, last=i == len(labels) - 2)
+        ax.set_ylim(low, high)
+        ticks = np.linspace(0.0, 1.0, 5)
+        ax.set_xticks(ticks, [f"{x:g}" for x in ticks])
+        ax.set_xlabel(r"time $t/P$ in the first period (split points named by $\nu = \omega t$)")
+        ax.set_title("The first period and its split points", pad=16)
+    return fig
+
+
+def convergence_figure(gaps, period, time_constant, floor=None):
+    """How fast the transients approach the periodic state: |T(nP) − T_p(nP)| (K, log
+    scale) at the end of each whole period n, one marker line per initial temperature,
+    against the decay e^(−nP/τ) of the linearised Eq 31 started from each first gap.
+
+    ``gaps`` maps T(0) (K) to the gaps at n = 0, 1, 2, … (K); ``period`` P s;
+    ``time_constant`` τ s; ``floor`` (K), if given, draws the solver's absolute
+    tolerance, below which the gaps stop shrinking."""
+    if not gaps:
+        raise ValueError("gaps must map at least one initial temperature (K) to its gaps")
+    fig, ax = new_figure(WIDE)
+    ratio = np.exp(-period / time_constant)
+    for (start, gap), color in zip(sorted(gaps.items(), key=lambda item: float(item[0])), _RUN_COLORS * 4):
+        gap = np.abs(np.asarray(gap, dtype=float))
+        n = np.arange(len(gap))
+        ax.semilogy(n, gap, "o-", color=color, lw=1.4, ms=4, label=f"T(0) = {float(start):.0f} K")
+        ax.semilogy(n, gap[0] * ratio**n, color=color, lw=0.8, ls=":")
+    ax.plot([], [], color="0.3", lw=0.8, ls=":", label=rf"linearised: $e^{{-nP/\tau}}$ = {ratio:.3f}$^n$")
+    if floor is not None:
+        ax.axhline(floor, color="0.5", lw=1.0, ls="--", label=f"solver tolerance {floor:g} K")
+    ax.set_xlabel(r"whole periods $n$")
+    ax.set_ylabel(r"$|T(nP) - T_p(nP)|$ (K)")
+    ax.set_title("Approach to the periodic state")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    return fig
+
+
+def periodic_vs_transient_figure(periodic, times, transient, periods_before, radius):
+    """The periodic solution found directly beside the transient after many periods.
+
+    ``periodic`` a :class:`~cubesat_thermal.thermal.PeriodicTemperature`; ``times``
+    (s) and ``transient`` (K) the transient over one period starting at
+    ``periods_before`` × P; ``radius`` the orbit radius, m (for the eclipse band).
+    Top: both in °C against ν = ω t − 2π n in degrees; bottom: their difference in mK."""
+    times = np.asarray(times, dtype=float)
+    transient = np.asarray(transient, dtype=float)
+    nu = np.degrees(2.0 * np.pi * (times / periodic.period - periods_before))
+    direct = periodic.temperature_at(times)
+    fig, axes = new_figure(TALL, nrows=2, sharex=True, height_ratios=[1.6, 1.0])
+    arc = eclipse_arc_degrees(radius, periodic.beta)
+    for ax in axes:
+        if arc is not None:
+            shade_eclipse(ax, *arc, label="eclipse")
+    ax = axes[0]
+    ax.plot(nu, celsius(transient), color=SOURCE_COLORS["albedo"], lw=3.0, alpha=0.55,
+            label=f"transient, period {periods_before} to {periods_before + 1}")
+    ax.plot(nu, celsius(direct), color="k", lw=1.2, ls="--", label="periodic solution (collocation)")
+    ax.axhline(celsius(periodic.t0), color="0.4", lw=0.9, ls=":", label=f"$T_0$ = {periodic.t0:.2f} K")
+    ax.set_ylabel("T (°C)")
+    _kelvin_axis(ax)
+    ax.set_title("The periodic solution found directly, and the transient after many periods")
+    ax.legend(loc="upper right", fontsize=8)
+    ax = axes[1]
+    ax.plot(nu, 1e3 * (transient - direct), color=SOURCE_COLORS["total"], lw=1.2)
+    ax.axhline(0.0, color="0.5", lw=0.8)
+    ax.set_ylabel("transient − periodic (mK)")
+    degree_axis(ax, label=r"true anomaly $\nu = \omega t - 2\pi n$ (°)")
+    return fig
+
