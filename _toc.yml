@@ -13,6 +13,7 @@ parts:
       - file: notebooks/03-earth-infrared
       - file: notebooks/04-albedo
       - file: notebooks/05-temperature
+      - file: notebooks/06-linearisation
       - file: notebooks/08-orbit-and-sun
       - file: notebooks/09-beta-year
   - caption: Back matter

@@ -1,3 +1,84 @@
-"""Explorers of a chapter (filled in with the chapter)."""
+"""The explorer of chapter 06: the linearised temperature equation (Eqs 30–32) against
+the nonlinear Eq 1, as the bare-surface emissivity ε_u and the heat capacity C change.
 
-__all__ = []
+>>> import cubesat_thermal.widgets as w
+>>> explorer = w.LinearisationExplorer(draw=False)
+>>> round(explorer.state["time_constant"] / 60, 1), round(explorer.state["t0"], 2)
+(65.2, 270.24)
+>>> explorer.controls["heat_capacity"].value = 0.0
+>>> explorer.error
+'heat_capacity must lie in (0, inf] J/K, got 0.0'
+
+Sliders: ε_u (the bare surfaces and, through Eq 18, the cell faces) and C in J/K. Each
+change solves the periodic Eq 1 (:func:`~cubesat_thermal.thermal.periodic_temperature`)
+and the periodic Eq 31 (:func:`~cubesat_thermal.fourier.linear_response` over
+``n_modes`` Fourier modes of Q_tot). The modes are computed once: ε_u enters Q_tot only
+through the constant Earth-IR load (Eq 12) and C not at all, so the a_n, b_n (n ≥ 1)
+are the same for every slider position; T0 and τ come from each new solution.
+"""
+
+import numpy as np
+
+from .. import constants as k
+from ..plots.linearisation import compare_linear, linear_vs_nonlinear_figure, load_modes
+from ..spacecraft import libertad2
+from ..units import celsius, minutes
+from .base import Explorer, slider
+
+__all__ = ["LinearisationExplorer"]
+
+
+class LinearisationExplorer(Explorer):
+    """The periodic temperature of the nonlinear Eq 1 and of the linear Eq 31 for a
+    chosen ε_u and C, at orbit radius ``radius`` (m) and β = 0, the linear one summed
+    over ``n_modes`` Fourier modes (truncation error at most about 0.02 K × (921.6 J/K)/C
+with 256 modes, at the eclipse kinks; see :mod:`~cubesat_thermal.plots.linearisation`).
+    ``state`` holds, in SI: ``eps_u``, ``heat_capacity`` (J/K), ``comparison``
+    (:class:`~cubesat_thermal.plots.linearisation.LinearComparison`), ``t0`` (K),
+    ``time_constant`` (s), ``period`` (s), ``swing_nonlinear``, ``swing_linear``,
+    ``max_difference``, ``jensen_gap`` δ (all K), ``relative_deviation`` max |T*|/T0 of
+    the nonlinear solution."""
+
+    title = "Linear Eq 31 against nonlinear Eq 1: emissivity and heat capacity"
+
+    def __init__(self, radius=k.ORBIT_RADIUS, n_modes=256, draw=True):
+        self.radius = float(radius)
+        self.modes = load_modes(libertad2(), self.radius, 0.0, n_modes)
+        controls = {
+            "eps_u": slider("bare-surface emissivity ε_u", k.BARE_EMISSIVITY, 0.0, 1.0, 0.01),
+            "heat_capacity": slider("heat capacity C", k.HEAT_CAPACITY, 0.0, 5000.0, 1.6, "J/K",
+                                    readout_format=".1f"),
+        }
+        super().__init__(controls, draw=draw)
+
+    def compute(self, eps_u, heat_capacity):
+        spacecraft = libertad2(eps_u=eps_u)
+        comparison = compare_linear(spacecraft, self.modes, self.radius, 0.0, heat_capacity)
+        periodic = comparison.periodic
+        deviation = max(periodic.t_max - periodic.t0, periodic.t0 - periodic.t_min) / periodic.t0
+        return {
+            "eps_u": float(eps_u),
+            "heat_capacity": float(heat_capacity),
+            "comparison": comparison,
+            "t0": float(periodic.t0),
+            "time_constant": float(periodic.time_constant),
+            "period": float(periodic.period),
+            "swing_nonlinear": comparison.swing_nonlinear,
+            "swing_linear": comparison.swing_linear,
+            "max_difference": comparison.max_difference,
+            "jensen_gap": float(periodic.jensen_gap),
+            "relative_deviation": float(deviation),
+        }
+
+    def readout(self, state):
+        return (f"τ = C/(4A<sub>eff</sub>σT<sub>0</sub>³) = <b>{minutes(state['time_constant']):.1f} min</b> "
+                f"(τ/P = {state['time_constant'] / state['period']:.2f}) &nbsp;|&nbsp; "
+                f"T<sub>0</sub> = <b>{state['t0']:.2f} K</b> ({celsius(state['t0']):.1f} °C)<br>"
+                f"swing T<sub>max</sub> − T<sub>min</sub>: nonlinear <b>{state['swing_nonlinear']:.2f} K</b>, "
+                f"linear <b>{state['swing_linear']:.2f} K</b> &nbsp;|&nbsp; "
+                f"max |T<sub>lin</sub> − T<sub>nl</sub>| = <b>{state['max_difference']:.2f} K</b> "
+                f"(δ = {state['jensen_gap']:.3f} K) &nbsp;|&nbsp; "
+                f"max |T*|/T<sub>0</sub> = {state['relative_deviation']:.3f}")
+
+    def draw(self, state):
+        return linear_vs_nonlinear_figure(state["comparison"], self.radius, 0.0)
