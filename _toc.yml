@@ -14,6 +14,7 @@ parts:
       - file: notebooks/04-albedo
       - file: notebooks/05-temperature
       - file: notebooks/06-linearisation
+      - file: notebooks/07-fourier-modes
       - file: notebooks/08-orbit-and-sun
       - file: notebooks/09-beta-year
   - caption: Back matter

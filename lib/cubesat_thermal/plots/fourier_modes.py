@@ -1,3 +1,263 @@
-"""Figures of a chapter (filled in with the chapter)."""
+"""Figures of chapter 07, the Fourier modes of the temperature (the paper's Eqs 33–40):
+Q_tot with its partial sum Q_2 (Fig 9a), the periodic T(t) with the three-mode T_2(t)
+(Fig 9b), the spectra of Q* and T* with the filter between them, and the convergence of
+the partial sums as modes are added.
 
-__all__ = []
+>>> import numpy as np
+>>> import cubesat_thermal as ct
+>>> from cubesat_thermal import plots
+>>> load = ct.orbit_heat_load(ct.libertad2(), ct.ORBIT_RADIUS, 0.0)
+>>> series = ct.fourier_coefficients(load, n_modes=2)
+>>> fig = plots.heat_load_partial_sum_figure(load, series)
+>>> fig.axes[0].get_ylabel()
+'heat absorbed (W)'
+
+Everything arrives in SI as the library returns it (W, K, s, rad; a
+:class:`~cubesat_thermal.fourier.FourierSeries`, a
+:class:`~cubesat_thermal.fourier.LinearResponse`, a
+:class:`~cubesat_thermal.thermal.PeriodicTemperature`); the axes speak degrees of true
+anomaly, minutes and °C (with K on a second axis). The guide lines ∝ 1/n, 1/n², N^(-1/2)
+and N^(-1) are drawn to the eye only: each is anchored on the data it sits beside.
+"""
+
+import numpy as np
+
+from .. import constants as k
+from ..units import celsius, minutes
+from .solar import eclipse_arc_degrees
+from .style import SOURCE_COLORS, degree_axis, new_figure, shade_eclipse
+
+__all__ = ["heat_load_partial_sum_figure", "temperature_modes_figure", "spectra_figure",
+           "mode_convergence_figure", "load_curve"]
+
+#: Samples of ν per degree on each piece between breakpoints, for smooth curves.
+SAMPLES_PER_DEGREE = 4
+
+#: Colours of the exact curves and of the partial sums.
+EXACT_COLOR = SOURCE_COLORS["total"]
+PARTIAL_COLOR = "#d1495b"
+HEAT_COLOR = "#d98c00"
+TEMPERATURE_COLOR = "#3a78c2"
+FILTER_COLOR = "#555555"
+
+
+def load_curve(load):
+    """ν (rad) and Q_tot(ν) (W) sampled piece by piece between the breakpoints of
+    ``load`` (an :class:`~cubesat_thermal.thermal.OrbitHeatLoad`), each piece with its
+    own one-sided values at its ends, so a jump (the eclipse edges) draws as a vertical
+    step. Presentation only: the values are ``load(ν, piece)``."""
+    nus, values = [], []
+    for j, (a, b) in enumerate(zip(load.breakpoints[:-1], load.breakpoints[1:])):
+        n = max(2, int(np.ceil(np.degrees(b - a) * SAMPLES_PER_DEGREE)) + 1)
+        nu = np.linspace(a, b, n)
+        nus.append(nu)
+        values.append(load(nu, piece=np.full(n, j)))
+    return np.concatenate(nus), np.concatenate(values)
+
+
+def _shade(ax, radius, beta):
+    arc = eclipse_arc_degrees(radius, beta)
+    if arc is not None:
+        shade_eclipse(ax, *arc, label=rf"eclipse ({arc[0]:.1f}° to {arc[1]:.1f}°)")
+
+
+def _minutes_axis(ax, period):
+    """A top axis in minutes of time, t = ν/ω, beside a bottom axis in degrees of ν."""
+    scale = minutes(period) / 360.0
+    top = ax.secondary_xaxis("top", functions=(lambda d: d * scale, lambda m: m / scale))
+    top.set_xlabel("time t (min)")
+    return top
+
+
+def _kelvin_axis(ax):
+    right = ax.secondary_yaxis("right", functions=(lambda c: c + k.ZERO_CELSIUS, lambda t: t - k.ZERO_CELSIUS))
+    right.set_ylabel("T (K)")
+    return right
+
+
+def _check_modes_to_draw(n_modes, available, what):
+    if not (isinstance(n_modes, (int, np.integer)) and not isinstance(n_modes, bool) and 1 <= n_modes <= available):
+        raise ValueError(f"n_modes must be an integer in [1, {available}] (the modes {what} holds), got {n_modes!r}")
+    return int(n_modes)
+
+
+def heat_load_partial_sum_figure(load, series, n_modes=2):
+    """The paper's Fig 9a: Q_tot(ν) (solid) and the partial sum
+    Q_m(ν) = Q0 + Σ_{n ≤ m} (a_n cos nν + b_n sin nν) (dashed; m = ``n_modes``, the
+    paper's three-term Q_2 by default), W, against ν in degrees (time in minutes on top),
+    with the orbit mean Q0 dotted and the coefficients printed.
+
+    ``load`` an :class:`~cubesat_thermal.thermal.OrbitHeatLoad`; ``series`` its
+    :class:`~cubesat_thermal.fourier.FourierSeries` with at least ``n_modes`` modes."""
+    m = _check_modes_to_draw(n_modes, series.n_modes, "series")
+    nu, q_tot = load_curve(load)
+    q_m = series.evaluate(nu, m)
+    deg = np.degrees(nu)
+    fig, ax = new_figure((7.6, 4.9))
+    _shade(ax, load.radius, load.beta)
+    ax.plot(deg, q_tot, color=EXACT_COLOR, lw=2.0, label=r"$Q_{tot}$")
+    has_sine = bool(np.any(np.abs(series.sine[:m]) > 1e-9 * max(1.0, np.abs(series.cosine[:m]).max())))
+    terms = r"(a_n \cos n\nu + b_n \sin n\nu)" if has_sine else r"a_n \cos n\nu"
+    ax.plot(deg, q_m, color=PARTIAL_COLOR, lw=1.8, ls="--", label=rf"$Q_{{{m}}} = Q_0 + \sum_{{n=1}}^{{{m}}} {terms}$")
+    ax.axhline(series.q0, color=EXACT_COLOR, lw=0.9, ls=":", label=rf"$Q_0$ = {series.q0:.3f} W")
+    lines = [rf"$a_{n}$ = {a:.3f} W" + (rf", $b_{n}$ = {b:.3f} W" if has_sine else "")
+             for n, a, b in zip(series.modes[:m], series.cosine[:m], series.sine[:m])]
+    ax.text(0.985, 0.96, "\n".join(lines), transform=ax.transAxes, ha="right", va="top", fontsize=9,
+            bbox={"boxstyle": "round", "fc": "white", "ec": "0.7"})
+    degree_axis(ax)
+    _minutes_axis(ax, load.period)
+    low = min(0.0, q_m.min(), q_tot.min())
+    ax.set_ylim(low, 1.18 * max(q_tot.max(), q_m.max()))
+    ax.set_ylabel("heat absorbed (W)")
+    ax.set_title(rf"Total heat load and its {m + 1}-term Fourier partial sum, $\beta$ = {np.degrees(load.beta):.0f}°")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
+    return fig
+
+
+def temperature_modes_figure(periodic, response, n_modes=2, *, radius=k.ORBIT_RADIUS, mark_lag=True):
+    """The paper's Fig 9b: the periodic solution T(t) of Eq 1 (solid) and the m-mode
+    linear approximation T_m(t) = T0 + Σ_{n ≤ m} 𝒜_n cos(nωt − ψ_n) (dashed; the paper's
+    T_2 by default), in °C (K on the right), against ν in degrees (time on top). Dotted
+    lines: T0 (Eq 28, the mean of T_m) and T̄ (the orbit mean of T, Eq 40), a little
+    lower: δ = T̄ − T0 < 0. With ``mark_lag`` an arrow shows the phase lag ψ_1 of the
+    first mode behind the peak of a_1 cos ωt at ν = 0.
+
+    ``periodic`` a :class:`~cubesat_thermal.thermal.PeriodicTemperature`; ``response``
+    a :class:`~cubesat_thermal.fourier.LinearResponse` with at least ``n_modes`` modes,
+    on any time grid spanning the period; ``radius`` the orbit radius (m), for the
+    eclipse band only."""
+    m = _check_modes_to_draw(n_modes, len(response.modes), "response")
+    period = periodic.period
+    grid = np.linspace(0.0, period, 1441)
+    fig, ax = new_figure((7.6, 4.9))
+    _shade(ax, radius, periodic.beta)
+    ax.plot(np.degrees(2 * np.pi * grid / period), celsius(periodic.temperature_at(grid)), color=EXACT_COLOR,
+            lw=2.0, label=r"$T(t)$, periodic solution of Eq 1")
+    t_m = response.partial_sum(m)
+    ax.plot(np.degrees(2 * np.pi * response.time / period), celsius(t_m), color=PARTIAL_COLOR, lw=1.8, ls="--",
+            label=rf"$T_{{{m}}}(t) = T_0 + \sum_{{n=1}}^{{{m}}} \mathcal{{A}}_n \cos(n\omega t - \psi_n)$")
+    ax.axhline(celsius(periodic.t0), color=PARTIAL_COLOR, lw=0.9, ls=":",
+               label=rf"$T_0$ = {periodic.t0:.2f} K (mean of $T_{{{m}}}$)")
+    ax.axhline(celsius(periodic.time_average), color=EXACT_COLOR, lw=0.9, ls=":",
+               label=rf"$\bar T$ = {periodic.time_average:.2f} K (mean of $T$)")
+    lines = [rf"$\mathcal{{A}}_{n}$ = {a:.2f} K, $\psi_{n}$ = {np.degrees(p):.1f}°"
+             for n, a, p in zip(response.modes[:m], response.amplitudes[:m], response.phases[:m])]
+    lines.append(rf"$\delta = \bar T - T_0$ = {periodic.jensen_gap:.3f} K")
+    ax.text(0.985, 0.96, "\n".join(lines), transform=ax.transAxes, ha="right", va="top", fontsize=9,
+            bbox={"boxstyle": "round", "fc": "white", "ec": "0.7"})
+    low = min(periodic.t_min, t_m.min())
+    high = max(periodic.t_max, t_m.max())
+    span = high - low
+    if mark_lag:
+        lag = np.degrees(response.phases[0])
+        y = celsius(high) + 0.12 * span
+        ax.annotate("", xy=(lag, y), xytext=(0.0, y), arrowprops={"arrowstyle": "->", "color": "0.25"})
+        ax.text(lag + 3.0, y,
+                rf"lag $\psi_1/\omega$ = {minutes(response.phases[0] / (2 * np.pi / period)):.1f} min",
+                ha="left", va="center", fontsize=8, color="0.25")
+        ax.axvline(lag, color="0.5", lw=0.8, ls="-.")
+    degree_axis(ax)
+    _minutes_axis(ax, period)
+    _kelvin_axis(ax)
+    ax.set_ylim(celsius(low) - 0.12 * span, celsius(high) + 0.25 * span)
+    ax.set_ylabel("T (°C)")
+    beta_deg = np.degrees(periodic.beta)
+    ax.set_title(rf"Temperature and its {m + 1}-mode Fourier approximation, $\beta$ = {beta_deg:.0f}°")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
+    return fig
+
+
+def _guide(ax, n, values, power, color, label):
+    """A dashed line c·n^(−power) drawn to the eye, with c = the largest n^power |value|
+    over the upper half of the points (the envelope)."""
+    n = np.asarray(n, dtype=float)
+    values = np.abs(np.asarray(values, dtype=float))
+    upper = n >= np.sqrt(n.min() * n.max())
+    c = np.max(n[upper] ** power * values[upper])
+    ax.plot(n, c * n**-power, color=color, lw=1.0, ls="--", alpha=0.8, label=label)
+
+
+def spectra_figure(series, response, *, time_constant, mean_motion, heat_capacity=k.HEAT_CAPACITY):
+    """The modes of Q* and of T* side by side on log-log axes: left, the heat-load
+    amplitudes |a_n| (W, Eq 34, with √(a_n² + b_n²) if sine terms are present); middle,
+    the filter gain |𝒜_n/a_n| (K/W) the library's response applies (Eq 38), with its
+    zero-frequency value τ/C and its high-frequency asymptote 1/(nωC), which cross at
+    the corner n = 1/(ωτ) (dash-dotted; below n = 1 for Libertad 2); right, the
+    temperature amplitudes |𝒜_n| (K). Dashed guides ∝ 1/n and 1/n².
+
+    ``series`` a :class:`~cubesat_thermal.fourier.FourierSeries` and ``response`` its
+    :class:`~cubesat_thermal.fourier.LinearResponse`; ``time_constant`` τ (s),
+    ``mean_motion`` ω (rad/s) and ``heat_capacity`` C (J/K) as given to
+    :func:`~cubesat_thermal.fourier.linear_response`."""
+    n = np.asarray(response.modes)
+    heat = np.hypot(series.cosine[:len(n)], series.sine[:len(n)])
+    temp = response.amplitudes
+    keep = heat > 1e-12 * heat.max()
+    fig, axes = new_figure((10.5, 3.6), ncols=3)
+    ax_q, ax_g, ax_t = axes
+    ax_q.loglog(n[keep], heat[keep], "o", ms=3.5, color=HEAT_COLOR, label=r"$|a_n|$")
+    _guide(ax_q, n[keep], heat[keep], 1.0, "0.3", r"$\propto 1/n$")
+    ax_q.set_ylabel(r"heat-load mode $|a_n|$ (W)")
+    ax_q.set_title(r"input: $Q^*(t)$")
+    gain = temp[keep] / heat[keep]
+    ax_g.loglog(n[keep], gain, "o", ms=3.5, color=FILTER_COLOR, label=r"$|\mathcal{A}_n / a_n|$ (Eq 38)")
+    ax_g.axhline(time_constant / heat_capacity, color=FILTER_COLOR, lw=0.9, ls=":",
+                 label=rf"$\tau/C$ = {time_constant / heat_capacity:.2f} K/W ($n\omega\tau \ll 1$)")
+    corner = 1.0 / (mean_motion * time_constant)
+    wide = np.geomspace(min(0.3 * corner, 0.5), n.max(), 200)
+    ax_g.loglog(wide, 1.0 / (wide * mean_motion * heat_capacity), color=FILTER_COLOR, lw=0.9, ls="--",
+                label=rf"$1/(n\omega C)$ ($n\omega\tau \gg 1$)")
+    ax_g.axvline(corner, color=FILTER_COLOR, lw=0.8, ls="-.",
+                 label=rf"corner $n = 1/(\omega\tau)$ = {corner:.2f}")
+    ax_g.set_ylabel(r"gain $|\mathcal{A}_n / a_n|$ (K/W)")
+    ax_g.set_title(rf"filter: $\omega\tau$ = {mean_motion * time_constant:.2f}")
+    ax_g.set_ylim(top=2.0 * time_constant / heat_capacity)
+    ax_t.loglog(n[keep], temp[keep], "o", ms=3.5, color=TEMPERATURE_COLOR, label=r"$|\mathcal{A}_n|$")
+    _guide(ax_t, n[keep], temp[keep], 2.0, "0.3", r"$\propto 1/n^2$")
+    ax_t.set_ylabel(r"temperature mode $|\mathcal{A}_n|$ (K)")
+    ax_t.set_title(r"output: $T^*(t)$")
+    for ax in axes:
+        ax.set_xlabel("mode number n")
+        ax.legend(loc="lower left", fontsize=8)
+    return fig
+
+
+def mode_convergence_figure(modes, heat_errors, temperature_errors, *, heat_floor=None, temperature_floor=None):
+    """How the partial sums converge as modes are added, on log-log axes: left, errors of
+    Q_N against Q_tot (W); right, errors of T_N against a reference temperature (K).
+    ``modes`` the numbers of modes N (1-D, ≥ 1); ``heat_errors`` and
+    ``temperature_errors`` map a legend label to the errors at each N (same length as
+    ``modes``), as the caller computed them. Dashed guides ∝ N^(-1/2) (beside a heat
+    error whose label contains "RMS") and ∝ N^(-1) (beside the first temperature error).
+    ``heat_floor`` and ``temperature_floor``, optional ``(value, label)`` pairs, draw a
+    dotted horizontal line on their panel (a limit the error cannot go below)."""
+    modes = np.asarray(modes, dtype=float)
+    if modes.ndim != 1 or modes.size < 2 or np.any(modes < 1):
+        raise ValueError(f"modes must be a 1-D array of at least two mode numbers >= 1, got {modes!r}")
+    for name, errors in (("heat_errors", heat_errors), ("temperature_errors", temperature_errors)):
+        if not errors or any(np.shape(v) != modes.shape for v in errors.values()):
+            raise ValueError(f"{name} must map labels to arrays of the shape of modes {modes.shape}")
+    fig, (ax_q, ax_t) = new_figure((10.0, 3.9), ncols=2)
+    markers = ("o", "s", "^", "D")
+    for ax, errors, colors in ((ax_q, heat_errors, (HEAT_COLOR, "#8c5a00", "#e8b04b")),
+                               (ax_t, temperature_errors, (TEMPERATURE_COLOR, EXACT_COLOR, "#7fb3e6"))):
+        for (label, values), marker, color in zip(errors.items(), markers, colors * 2):
+            ax.loglog(modes, values, marker=marker, ms=3.5, lw=1.2, color=color, label=label)
+        ax.set_xlabel("number of modes N")
+    first_q = np.asarray(next(iter(heat_errors.values())), dtype=float)
+    rms = [np.asarray(v, dtype=float) for label, v in heat_errors.items() if "rms" in label.lower()]
+    if rms:
+        _guide(ax_q, modes, rms[0], 0.5, "0.4", r"$\propto N^{-1/2}$")
+    first_t = np.asarray(next(iter(temperature_errors.values())), dtype=float)
+    _guide(ax_t, modes, first_t, 1.0, "0.4", r"$\propto N^{-1}$")
+    for ax, floor in ((ax_q, heat_floor), (ax_t, temperature_floor)):
+        if floor is not None:
+            ax.axhline(float(floor[0]), color="0.3", lw=0.9, ls=":", label=floor[1])
+    ax_q.set_ylim(bottom=0.5 * min(np.min(v) for v in heat_errors.values()), top=2.0 * first_q.max())
+    ax_q.set_ylabel(r"error of $Q_N$ (W)")
+    ax_q.set_title(r"heat load: $Q_N$ against $Q_{tot}$")
+    ax_t.set_ylabel(r"error of $T_N$ (K)")
+    ax_t.set_title(r"temperature: $T_N$")
+    for ax in (ax_q, ax_t):
+        ax.legend(loc="lower left", fontsize=8)
+    return fig
