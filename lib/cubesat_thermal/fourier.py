@@ -21,8 +21,11 @@ The linearisation. With T*(t) = T(t) − T0 and Q*(t) = Q_tot(t) − Q0, Eq 30 l
 about T0 is Eq 31 (the paper's "to solve Eq. 30" means this Eq 31):
 dT*/dt = −T*/τ + Q*(t)/C, τ = C/(4 A_eff σ T0³) (Eq 32). Its periodic solution is the
 sum of the responses to each Fourier mode of Q* (Eqs 35–37). The paper expands Q* in
-cosines alone (Eq 33), which suffices at β = 0 where Q* is even in ν; for a general β
-the sine terms b_n are kept, and a mode a_n cos nωt + b_n sin nωt answers with
+cosines alone (Eq 33), which suffices whenever Q* is even in ν: for Libertad 2 at every
+β, because its front and rear faces are alike and the plane through the orbit normal
+and the noon point is a mirror plane of the whole configuration. For a spacecraft
+without that symmetry (a darker rear face, say) the sine terms b_n do not vanish, so
+they are kept, and a mode a_n cos nωt + b_n sin nωt answers with
 
     p_n(t) = 𝒜_n cos(nωt − ψ_n) + ℬ_n sin(nωt − ψ_n),
     𝒜_n = a_n τ / (C √(1 + (nωτ)²)),  ℬ_n = b_n τ / (C √(1 + (nωτ)²)),  ψ_n = atan(nωτ),
@@ -84,7 +87,7 @@ class FourierSeries:
 def fourier_coefficients(total_load, n_modes, *, breakpoints=None):
     """Q0, a_n and b_n (n = 1 … ``n_modes``) of the total heat load over one orbit, W:
     Q0 = (1/2π) ∫ Q dν (Eq 29), a_n = (1/π) ∫ Q cos nν dν (Eq 34), b_n = (1/π) ∫ Q sin nν
-    dν (its sine companion, zero at β = 0 where Q is even), over ν = ωt ∈ [0, 2π].
+    dν (its sine companion, zero when Q is even in ν, as for Libertad 2 at any β), over ν = ωt ∈ [0, 2π].
 
     ``total_load`` is either
 
