@@ -17,6 +17,7 @@ parts:
       - file: notebooks/07-fourier-modes
       - file: notebooks/08-orbit-and-sun
       - file: notebooks/09-beta-year
+      - file: notebooks/10-temperature-extremes
   - caption: Back matter
     chapters:
       - file: book/errata

@@ -1,3 +1,212 @@
-"""Figures of a chapter (filled in with the chapter)."""
+"""Figures of chapter 10, the temperature extremes over the mission: T_max(β) and
+T_min(β) (Fig 16), T_max(t) and T_min(t) over the year against Table 1's acceptable band
+(Fig 17), and the verdict read off them (worst values, days outside the band).
 
-__all__ = []
+>>> import numpy as np
+>>> from cubesat_thermal.plots.extremes import days_where
+>>> days = np.linspace(0.0, 4.0, 5)
+>>> days_where(days, days < 1.5)           # samples at 0 and 1 stand for 0.5 + 1 day
+1.5
+
+Temperatures arrive in K (the library's ``TemperatureExtremes`` and ``YearlyExtremes``)
+and are drawn in °C; β in rad, drawn in degrees.
+"""
+
+import numpy as np
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
+
+from .. import constants as k
+from ..orbit import CircularOrbit
+from ..spacecraft import operating_range
+from ..units import celsius
+from .style import new_figure, style_axes
+
+__all__ = ["extremes_vs_beta_figure", "yearly_extremes_figure", "draw_extremes_vs_beta", "draw_yearly_extremes",
+           "extremes_legend", "verdict_rows", "days_where", "EMISSIVITY_LINESTYLES", "BRANCH_COLORS", "BAND_COLOR"]
+
+#: The paper's line code for ε_u = 0.05, 0.1, 0.5: solid, dashed, dot-dashed (Figs 16, 17).
+EMISSIVITY_LINESTYLES = ("-", "--", "-.", ":")
+
+#: One colour per branch: the upper (T_max) and the lower (T_min).
+BRANCH_COLORS = {"t_max": "#b23a48", "t_min": "#3a78c2"}
+
+#: Table 1's acceptable band, shaded.
+BAND_COLOR = "#59a14f"
+
+
+def _rows(values):
+    """A TemperatureExtremes/YearlyExtremes array as (n_spacecraft, n)."""
+    return np.atleast_2d(np.asarray(values, dtype=float))
+
+
+def _labels(emissivities, count):
+    if emissivities is None:
+        return [None] * count
+    values = np.atleast_1d(np.asarray(emissivities, dtype=float))
+    if len(values) != count:
+        raise ValueError(f"emissivities must give one ε_u per spacecraft of the sweep ({count}), got {len(values)}")
+    return [rf"$\varepsilon_u$ = {value:g}" for value in values]
+
+
+def _shade_band(ax, band, label=True):
+    low, high = celsius(band[0]), celsius(band[1])
+    ax.axhspan(low, high, color=BAND_COLOR, alpha=0.12, lw=0, zorder=0,
+               label=f"Table 1: {low:.0f} °C to {high:.0f} °C" if label else None)
+    for level in (low, high):
+        ax.axhline(level, color=BAND_COLOR, lw=0.8, zorder=0.5)
+
+
+def extremes_legend(ax, labels, styles, band=None, loc="best", extra=(), outside=False):
+    """The legend of Figs 16 and 17: the two branches by colour, one line style per
+    label (ε_u), the band, and any ``extra`` handles; with ``outside``, to the right of
+    the axes (clear of the curves)."""
+    handles = [Line2D([], [], color=BRANCH_COLORS["t_max"], lw=1.6, label=r"$T_{max}$ (upper branch)"),
+               Line2D([], [], color=BRANCH_COLORS["t_min"], lw=1.6, label=r"$T_{min}$ (lower branch)")]
+    handles += [Line2D([], [], color="0.2", ls=style, lw=1.4, label=label)
+                for label, style in zip(labels, styles) if label is not None]
+    if band is not None:
+        low, high = celsius(band[0]), celsius(band[1])
+        handles.append(Patch(color=BAND_COLOR, alpha=0.25, label=f"Table 1: {low:.0f} °C to {high:.0f} °C"))
+    handles += list(extra)
+    if outside:
+        ax.legend(handles=handles, loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
+    else:
+        ax.legend(handles=handles, loc=loc, fontsize=8)
+
+
+def draw_extremes_vs_beta(ax, sweep, emissivities=None, radius=k.ORBIT_RADIUS, band=None, styles=None,
+                          linewidth=1.6, legend=True, mark_xi=True, alpha=1.0):
+    """Draw T_max(β) and T_min(β) (Fig 16) of ``sweep`` (a TemperatureExtremes, K,
+    against β in rad) on ``ax`` in °C against β in degrees: one line style per row of the
+    sweep (the paper's solid, dashed, dot-dashed for ``emissivities`` 0.05, 0.1, 0.5),
+    T_max red, T_min blue. ``radius`` (m) places the dotted line β = ξ (Eq 4); ``band``
+    (low, high) K shades an acceptable range. Returns ``ax``."""
+    beta_deg = np.degrees(np.asarray(sweep.beta, dtype=float))
+    t_max, t_min = _rows(sweep.t_max), _rows(sweep.t_min)
+    labels = _labels(emissivities, len(t_max))
+    styles = list(styles) if styles is not None else list(EMISSIVITY_LINESTYLES[:len(t_max)])
+    if band is not None:
+        _shade_band(ax, band, label=False)
+    for upper, lower, style in zip(t_max, t_min, styles):
+        ax.plot(beta_deg, celsius(upper), color=BRANCH_COLORS["t_max"], ls=style, lw=linewidth, alpha=alpha)
+        ax.plot(beta_deg, celsius(lower), color=BRANCH_COLORS["t_min"], ls=style, lw=linewidth, alpha=alpha)
+    extra = []
+    if mark_xi:
+        xi = np.degrees(CircularOrbit(radius).eclipse_half_angle)
+        ax.axvline(xi, color="0.35", ls=":", lw=1.0)
+        extra.append(Line2D([], [], color="0.35", ls=":", lw=1.0, label=rf"$\beta = \xi$ = {xi:.1f}°"))
+    ax.set_xlim(0, 90)
+    ax.set_xticks(np.arange(0, 91, 15))
+    ax.set_xlabel(r"$\beta$ angle (°)")
+    ax.set_ylabel("temperature (°C)")
+    if legend:
+        extremes_legend(ax, labels, styles, band, extra=extra, outside=True)
+    return ax
+
+
+def extremes_vs_beta_figure(sweep, emissivities, radius=k.ORBIT_RADIUS, band=None, size=(8.0, 4.4)):
+    """Fig 16: T_max(β) (upper branch) and T_min(β) (lower branch) of the periodic
+    temperature, in °C, for β from 0 to 90°, one line style per ε_u of ``emissivities``
+    (the rows of ``sweep``, a TemperatureExtremes from
+    :func:`~cubesat_thermal.thermal.extremes_vs_beta`). The dotted line is β = ξ, where
+    the eclipse closes and both branches peak with a kink; ``band`` (K) shades an
+    acceptable range (e.g. :func:`~cubesat_thermal.spacecraft.operating_range`)."""
+    fig, ax = new_figure(size)
+    draw_extremes_vs_beta(ax, sweep, emissivities, radius=radius, band=band)
+    return fig
+
+
+def draw_yearly_extremes(ax, year, emissivities=None, band=None, styles=None, linewidth=1.4, legend=True,
+                         alpha=1.0):
+    """Draw T_max(t) and T_min(t) (Fig 17) of ``year`` (a YearlyExtremes, K, at days
+    since launch) on ``ax`` in °C against days since deployment, one line style per row,
+    with ``band`` (low, high) K shaded. Returns ``ax``."""
+    days = np.asarray(year.days, dtype=float)
+    t_max, t_min = _rows(year.t_max), _rows(year.t_min)
+    labels = _labels(emissivities, len(t_max))
+    styles = list(styles) if styles is not None else list(EMISSIVITY_LINESTYLES[:len(t_max)])
+    if band is not None:
+        _shade_band(ax, band, label=False)
+    for upper, lower, style in zip(t_max, t_min, styles):
+        ax.plot(days, celsius(upper), color=BRANCH_COLORS["t_max"], ls=style, lw=linewidth, alpha=alpha)
+        ax.plot(days, celsius(lower), color=BRANCH_COLORS["t_min"], ls=style, lw=linewidth, alpha=alpha)
+    ax.set_xlim(days[0], days[-1])
+    ax.set_xlabel("time since deployment $t$ (days)")
+    ax.set_ylabel("temperature (°C)")
+    if legend:
+        extremes_legend(ax, labels, styles, band, outside=True)
+    return ax
+
+
+def yearly_extremes_figure(year, emissivities, band=None, beta_panel=False, radius=None, size=None):
+    """Fig 17: T_max(t) (upper branch) and T_min(t) (lower branch) over the mission, in
+    °C against days since deployment, one line style per ε_u of ``emissivities`` (the
+    rows of ``year``, a YearlyExtremes from :func:`~cubesat_thermal.seasons.yearly_extremes`),
+    with Table 1's acceptable band shaded (``band`` in K; the default is
+    :func:`~cubesat_thermal.spacecraft.operating_range`, 0 °C to 60 °C; ``False`` for
+    none). With ``beta_panel`` a panel above shows the β(t) the extremes follow, with
+    β = ξ dotted for orbit ``radius`` (m)."""
+    band = operating_range() if band is None else (None if band is False else band)
+    if beta_panel:
+        fig, (top, ax) = new_figure(size or (8.0, 5.6), nrows=2, sharex=True,
+                                    gridspec_kw={"height_ratios": [1.0, 2.2]})
+        top.plot(year.days, np.degrees(year.beta), color="0.15", lw=1.4, label=r"$\beta(t)$")
+        if radius is not None:
+            xi = np.degrees(CircularOrbit(radius).eclipse_half_angle)
+            beta_deg = np.degrees(np.asarray(year.beta, dtype=float))
+            signs = [sign for sign, present in ((1, beta_deg.max() > 0), (-1, beta_deg.min() < 0)) if present]
+            for n, sign in enumerate(signs):
+                label = (rf"$\pm\xi$ = ±{xi:.1f}°" if len(signs) == 2 else rf"$\beta = {'-' if sign < 0 else ''}\xi$"
+                         ) + "\n(no eclipse beyond)"
+                top.axhline(sign * xi, color="0.35", ls=":", lw=1.0, label=label if n == 0 else None)
+            top.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
+        top.set_ylabel(r"$\beta$ (°)")
+        style_axes(top)
+    else:
+        fig, ax = new_figure(size or (8.0, 3.8))
+    draw_yearly_extremes(ax, year, emissivities, band=band)
+    return fig
+
+
+# ------------------------------------------------------------------------ verdict
+
+def days_where(days, mask):
+    """How many days of the mission a condition holds, from its value on the sample
+    ``days`` (increasing): each sample stands for the half-intervals on either side of it
+    (the trapezoid rule applied to the indicator), so a condition true at every sample of
+    0 … 365 gives 365 days."""
+    days = np.asarray(days, dtype=float)
+    mask = np.asarray(mask, dtype=bool)
+    if days.ndim != 1 or mask.shape[-1:] != days.shape:
+        raise ValueError(f"days must be 1-D and mask end in the same length, got {days.shape} and {mask.shape}")
+    if len(days) < 2:
+        return 0.0
+    gaps = np.diff(days)
+    weight = np.zeros_like(days)
+    weight[:-1] += gaps / 2.0
+    weight[1:] += gaps / 2.0
+    return (mask * weight).sum(axis=-1) if mask.ndim > 1 else float(np.sum(weight[mask]))
+
+
+def verdict_rows(year, emissivities=None, band=None):
+    """The verdict against the acceptable band (Table 1: 0 °C to 60 °C by default), one
+    dict per row of ``year`` (a YearlyExtremes): ``eps_u``; the worst ``t_min`` (K) and
+    the day ``t_min_day`` it falls on; the worst ``t_max`` (K) and ``t_max_day``;
+    ``days_below`` (T_min(t) under the band's floor), ``days_above`` (T_max(t) over its
+    ceiling) and ``days_outside`` (either), counted by :func:`days_where`."""
+    low, high = operating_range() if band is None else band
+    days = np.asarray(year.days, dtype=float)
+    t_min, t_max = _rows(year.t_min), _rows(year.t_max)
+    eps = [None] * len(t_min) if emissivities is None else list(np.atleast_1d(emissivities))
+    rows = []
+    for e, lower, upper in zip(eps, t_min, t_max):
+        below, above = lower < low, upper > high
+        rows.append({
+            "eps_u": None if e is None else float(e),
+            "t_min": float(lower.min()), "t_min_day": float(days[np.argmin(lower)]),
+            "t_max": float(upper.max()), "t_max_day": float(days[np.argmax(upper)]),
+            "days_below": days_where(days, below), "days_above": days_where(days, above),
+            "days_outside": days_where(days, below | above),
+        })
+    return rows

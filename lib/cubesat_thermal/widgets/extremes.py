@@ -1,3 +1,229 @@
-"""Explorers of a chapter (filled in with the chapter)."""
+"""The main explorer of the book (chapter 10): choose the surface finish (ε_u, α_u) and
+the orbit (altitude, inclination, RAAN Ω₀, launch date) and see T_max(β), T_min(β)
+(Fig 16), the yearly T_max(t), T_min(t) (Fig 17) and the verdict against Table 1's
+0 °C to 60 °C.
 
-__all__ = []
+>>> import cubesat_thermal.widgets as w
+>>> explorer = w.ExtremesExplorer(draw=False)
+>>> round(explorer.state["t_min_worst"] - 273.15, 1), round(explorer.state["t_max_worst"] - 273.15, 1)
+(-8.9, 43.6)
+>>> calls = explorer.sweep_calls
+>>> explorer.controls["raan"].value = 120.0          # orbit only: the β sweep is reused
+>>> explorer.sweep_calls == calls
+True
+
+The work splits in two. The β sweep T_min(β), T_max(β) (:func:`extremes_vs_beta` on
+:func:`beta_grid`, ~0.3 s) depends only on the optics and the altitude; it is kept,
+keyed by (ε_u, α_u, altitude). β(t) over the mission (:func:`beta_angle`, ~1 ms) and
+its composition with the sweep, T_min(t) = T_min(|β(t)|) by linear interpolation on
+the grid — the composition :func:`yearly_extremes` makes — are redone on every change.
+So moving the inclination, the RAAN or the launch date costs milliseconds, and a new
+sweep shows a progress bar while it runs.
+"""
+
+import datetime as _dt
+from collections import OrderedDict
+
+import ipywidgets as widgets
+import matplotlib.pyplot as plt
+import numpy as np
+
+from .. import constants as k
+from ..orbit import CircularOrbit
+from ..plots.extremes import (draw_extremes_vs_beta, draw_yearly_extremes, extremes_legend,
+                              verdict_rows, days_where)
+from ..seasons import YearlyExtremes, beta_angle, beta_grid
+from ..spacecraft import libertad2, operating_range
+from ..thermal import TemperatureExtremes, extremes_vs_beta
+from ..units import altitude_km, celsius, radius_from_altitude_km
+from .base import Explorer, slider
+
+__all__ = ["ExtremesExplorer"]
+
+#: Day 0 of the launch slider.
+EPOCH = _dt.datetime(2019, 1, 1)
+
+#: The paper's launch, 2019-04-19 0 h UTC, as days after EPOCH.
+PAPER_LAUNCH_DAY = (_dt.datetime(2019, 4, 19) - EPOCH).days
+
+
+class ExtremesExplorer(Explorer):
+    """Sliders: ε_u and α_u of the bare surfaces, altitude (km), inclination i (deg),
+    RAAN Ω₀ at launch (deg), launch (days after 2019-01-01). Readout: the worst T_min and
+    T_max of the mission and the days they fall on, the days outside the acceptable band
+    (``band``, K; Table 1's 0 °C to 60 °C by default), the range of |β|. Figure: Fig 16
+    for the current optics and altitude, with the |β| range the mission visits shaded,
+    and Fig 17 for the current orbit; the paper's case (ε_u = 0.05, α_u = 0.5, 732 km,
+    i = 98°, Ω₀ = 184°, launch 2019-04-19) dotted for reference.
+
+    The mission lasts ``mission_days`` days, sampled every ``day_step`` days. ``state``
+    (SI, temperatures K, angles rad): ``spacecraft``, ``orbit``, ``launch`` (datetime),
+    ``sweep`` (TemperatureExtremes), ``sweep_reused``, ``year`` (YearlyExtremes),
+    ``t_min_worst``, ``t_min_day``, ``t_max_worst``, ``t_max_day``, ``days_below``,
+    ``days_above``, ``days_outside``, ``days_eclipse_free`` (days), ``beta_abs_min``,
+    ``beta_abs_max``, ``band``. ``sweep_calls`` counts the β sweeps computed.
+    """
+
+    title = "Temperature extremes over the mission: surface finish and orbit"
+
+    #: The β sweep is computed in this many pieces, one step of the progress bar each.
+    SWEEP_CHUNKS = 6
+
+    #: How many β sweeps (optics and altitude) to keep.
+    CACHE_SIZE = 12
+
+    def __init__(self, eps_u=k.BARE_EMISSIVITY, alpha_u=k.BARE_ABSORPTIVITY, altitude=None, inclination=98.0,
+                 raan=184.0, launch_day=PAPER_LAUNCH_DAY, mission_days=365.0, day_step=0.25,
+                 heat_capacity=k.HEAT_CAPACITY, band=None, draw=True):
+        if not 1.0 <= mission_days <= 3650.0:
+            raise ValueError(f"mission_days must lie in [1, 3650] days, got {mission_days!r}")
+        if not 0.0 < day_step <= 5.0:
+            raise ValueError(f"day_step must lie in (0, 5] days, got {day_step!r}")
+        altitude = altitude_km(k.ORBIT_RADIUS) if altitude is None else altitude
+        self.days = np.linspace(0.0, mission_days, int(round(mission_days / day_step)) + 1)
+        self.heat_capacity = heat_capacity
+        self.band = operating_range() if band is None else tuple(band)
+        self.sweep_calls = 0
+        self._sweeps = OrderedDict()
+        self.progress = widgets.IntProgress(value=0, min=0, max=self.SWEEP_CHUNKS, description="β sweep",
+                                            bar_style="info", layout=widgets.Layout(display="none", width="420px"))
+        # The paper's case, kept for reference in the figures (its sweep is cached, so the
+        # first compute at the paper's values reuses it).
+        paper_orbit = CircularOrbit(k.ORBIT_RADIUS, np.radians(98.0), np.radians(184.0))
+        paper_sweep, _ = self.sweep(k.BARE_EMISSIVITY, k.BARE_ABSORPTIVITY, k.ORBIT_RADIUS)
+        self.reference = self.year(paper_sweep, paper_orbit, EPOCH + _dt.timedelta(days=PAPER_LAUNCH_DAY))
+        last_launch = (_dt.datetime(2051, 1, 1) - EPOCH).days - int(np.ceil(mission_days))
+        controls = {
+            "eps_u": slider("bare-surface emissivity ε_u", eps_u, 0.0, 1.0, 0.01),
+            "alpha_u": slider("bare-surface absorptivity α_u", alpha_u, 0.0, 1.0, 0.01),
+            "altitude": slider("altitude", altitude, 0.0, 2000.0, 1.0, "km", ".0f"),
+            "inclination": slider("inclination i", inclination, 0.0, 180.0, 0.1, "°", ".1f"),
+            "raan": slider("RAAN Ω₀ at launch", raan, 0.0, 360.0, 1.0, "°", ".0f"),
+            "launch_day": widgets.IntSlider(value=int(launch_day), min=0, max=min(730, last_launch), step=1,
+                                            description="launch (days after 2019-01-01)",
+                                            continuous_update=False, style={"description_width": "initial"},
+                                            layout=widgets.Layout(width="420px")),
+        }
+        super().__init__(controls, draw=draw)
+        children = list(self.widget.children)
+        children.insert(len(children) - 1, self.progress)        # between the readout and the figure
+        self.widget.children = tuple(children)
+
+    # The two halves of the work --------------------------------------------------
+    def sweep(self, eps_u, alpha_u, radius):
+        """T_min(β), T_max(β) (K) of Libertad 2 with bare-surface ``eps_u``, ``alpha_u``
+        on an orbit of ``radius`` m, over :func:`beta_grid` (every 0.5°, ξ included),
+        computed once and kept. Returns ``(sweep, reused)``. While it is computed the
+        progress bar shows, one step per piece of the grid, and hides afterwards."""
+        spacecraft = libertad2(eps_u=eps_u, alpha_u=alpha_u)
+        radius = float(CircularOrbit(radius).radius)
+        key = (float(eps_u), float(alpha_u), radius)
+        if key in self._sweeps:
+            self._sweeps.move_to_end(key)
+            return self._sweeps[key], True
+        grid = beta_grid(radius)
+        pieces = np.array_split(grid, self.SWEEP_CHUNKS)
+        t_min, t_max = [], []
+        self.progress.value = 0
+        self.progress.layout.display = None
+        try:
+            for piece in pieces:
+                part = extremes_vs_beta(spacecraft, radius, piece, self.heat_capacity)
+                t_min.append(part.t_min)
+                t_max.append(part.t_max)
+                self.progress.value += 1
+        finally:
+            self.progress.layout.display = "none"
+        self.sweep_calls += 1
+        result = TemperatureExtremes(beta=grid, t_min=np.concatenate(t_min), t_max=np.concatenate(t_max))
+        self._sweeps[key] = result
+        if len(self._sweeps) > self.CACHE_SIZE:
+            self._sweeps.popitem(last=False)
+        return result, False
+
+    def year(self, sweep, orbit, launch):
+        """T_min(t) = T_min(|β(t)|) and T_max(t) over the mission days (K) for ``orbit``
+        launched at ``launch``, read from ``sweep`` by linear interpolation on its grid:
+        the composition :func:`~cubesat_thermal.seasons.yearly_extremes` makes, here
+        with the sweep reused."""
+        beta = beta_angle(self.days, orbit, launch)
+        at = np.abs(beta)
+        return YearlyExtremes(days=self.days, beta=beta, t_min=np.interp(at, sweep.beta, sweep.t_min),
+                              t_max=np.interp(at, sweep.beta, sweep.t_max), sweep=sweep)
+
+    # Explorer interface ----------------------------------------------------------
+    def compute(self, eps_u, alpha_u, altitude, inclination, raan, launch_day):
+        spacecraft = libertad2(eps_u=eps_u, alpha_u=alpha_u)
+        orbit = CircularOrbit(radius_from_altitude_km(altitude), np.radians(inclination), np.radians(raan))
+        launch = EPOCH + _dt.timedelta(days=int(launch_day))
+        sweep, reused = self.sweep(eps_u, alpha_u, orbit.radius)
+        year = self.year(sweep, orbit, launch)
+        verdict = verdict_rows(year, [eps_u], self.band)[0]
+        at = np.abs(year.beta)
+        return {
+            "spacecraft": spacecraft, "orbit": orbit, "launch": launch,
+            "sweep": sweep, "sweep_reused": reused, "year": year,
+            "t_min_worst": verdict["t_min"], "t_min_day": verdict["t_min_day"],
+            "t_max_worst": verdict["t_max"], "t_max_day": verdict["t_max_day"],
+            "days_below": verdict["days_below"], "days_above": verdict["days_above"],
+            "days_outside": verdict["days_outside"],
+            "days_eclipse_free": days_where(self.days, at >= orbit.eclipse_half_angle),
+            "beta_abs_min": float(at.min()), "beta_abs_max": float(at.max()),
+            "band": self.band,
+        }
+
+    def _date(self, state, day):
+        return (state["launch"] + _dt.timedelta(days=float(day))).strftime("%Y-%m-%d")
+
+    def readout(self, state):
+        low, high = celsius(self.band[0]), celsius(self.band[1])
+        total = self.days[-1] - self.days[0]
+        outside = state["days_outside"]
+        if outside == 0.0:
+            verdict = f'<b style="color:#2e7d32">inside {low:.0f} °C to {high:.0f} °C all mission</b>'
+        else:
+            verdict = (f'<b style="color:#b00020">outside {low:.0f} °C to {high:.0f} °C on {outside:.1f} of '
+                       f"{total:.0f} days</b> (below: {state['days_below']:.1f} d, above: "
+                       f"{state['days_above']:.1f} d)")
+        sc, orbit = state["spacecraft"], state["orbit"]
+        drift = -np.degrees(orbit.nodal_regression_rate) * k.SECONDS_PER_DAY
+        return (f"Launch {state['launch']:%Y-%m-%d}: {verdict}.<br>"
+                f"worst T<sub>min</sub> = <b>{celsius(state['t_min_worst']):.2f} °C</b> on day "
+                f"{state['t_min_day']:.1f} ({self._date(state, state['t_min_day'])}), worst T<sub>max</sub> = "
+                f"<b>{celsius(state['t_max_worst']):.2f} °C</b> on day {state['t_max_day']:.1f} "
+                f"({self._date(state, state['t_max_day'])}).<br>"
+                f"|β| from {np.degrees(state['beta_abs_min']):.1f}° to {np.degrees(state['beta_abs_max']):.1f}°, "
+                f"no eclipse on {state['days_eclipse_free']:.1f} days (|β| ≥ ξ = "
+                f"{np.degrees(orbit.eclipse_half_angle):.1f}°); node drift dΩ/dt = {drift:+.3f}°/day. "
+                f"Cell faces: α<sub>avg</sub> = {sc.face('top').absorptivity:.3f}, "
+                f"ε<sub>avg</sub> = {sc.face('top').emissivity:.3f}."
+                + ("" if not state["sweep_reused"] else " <i>(β sweep reused)</i>"))
+
+    def draw(self, state):
+        fig, (left, right) = plt.subplots(1, 2, figsize=(11.0, 4.2), layout="constrained",
+                                          gridspec_kw={"width_ratios": [1.0, 1.35]})
+        for ax in (left, right):
+            ax.grid(True, alpha=0.35)
+            ax.spines[["top", "right"]].set_visible(False)
+        reference = dict(styles=[":"], linewidth=1.0, alpha=0.7, legend=False)
+        draw_extremes_vs_beta(left, self.reference.sweep, radius=k.ORBIT_RADIUS, mark_xi=False, **reference)
+        draw_extremes_vs_beta(left, state["sweep"], radius=state["orbit"].radius, band=self.band, legend=False,
+                              linewidth=1.8)
+        left.axvspan(np.degrees(state["beta_abs_min"]), np.degrees(state["beta_abs_max"]), color="0.6",
+                     alpha=0.18, lw=0, zorder=0)
+        left.set_title(r"Fig 16: extremes against $\beta$ (grey: the $|\beta|$ of this mission)", fontsize=9)
+        draw_yearly_extremes(right, self.reference, **reference)
+        draw_yearly_extremes(right, state["year"], band=self.band, legend=False, linewidth=1.6)
+        right.set_title(f"Fig 17: extremes over the mission from {state['launch']:%Y-%m-%d}", fontsize=9)
+        # The worst days, on both figures (on Fig 16 at the |β| of that day).
+        year, days = state["year"], self.days
+        for key, branch in (("t_min", "t_min_day"), ("t_max", "t_max_day")):
+            worst, day = state[f"{key}_worst"], state[branch]
+            at = np.degrees(abs(year.beta[np.searchsorted(days, day)]))
+            for ax, x in ((left, at), (right, day)):
+                ax.plot(x, celsius(worst), "o", ms=5, mfc="white", mec="0.15", mew=1.2, zorder=5)
+        extremes_legend(right, [rf"this choice ($\varepsilon_u$ = {state['spacecraft'].face('front').emissivity:g}, "
+                                rf"$\alpha_u$ = {state['spacecraft'].face('front').absorptivity:g})",
+                                "the paper's case"],
+                        ["-", ":"], self.band, outside=True)
+        return fig
