@@ -18,6 +18,7 @@ parts:
       - file: notebooks/08-orbit-and-sun
       - file: notebooks/09-beta-year
       - file: notebooks/10-temperature-extremes
+      - file: notebooks/11-beyond-the-paper
   - caption: Back matter
     chapters:
       - file: book/errata

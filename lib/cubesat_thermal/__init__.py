@@ -13,11 +13,15 @@ from .spacecraft import (Face, Spacecraft, libertad2, average_absorptivity, aver
 from .orbit import CircularOrbit, eclipse_half_arc, in_eclipse, sun_direction_local
 from .viewfactors import earth_ir_view_factor, albedo_view_factor
 from .fluxes import HeatLoads, LoadFactors, heat_loads, load_factors
-from .sun import julian_date, solar_vector, sun_mean_anomaly, sun_right_ascension_declination
+from .sun import (earth_sun_distance, julian_date, solar_irradiance, solar_vector, sun_mean_anomaly,
+                  sun_right_ascension_declination)
 from .seasons import YearlyExtremes, beta_angle, beta_grid, yearly_extremes
 from .thermal import (OrbitHeatLoad, PeriodicTemperature, TemperatureExtremes, extremes_vs_beta, load_breakpoints,
                       mean_temperature, orbit_heat_load, periodic_temperature, time_constant, transient_temperature)
 from .fourier import FourierSeries, LinearResponse, fourier_coefficients, jensen_gap, linear_response
+from .raytrace import MeanLoadEstimate, MonteCarloEstimate, albedo_view_factor_mc, earth_ir_view_factor_mc, mean_heat_load_mc
+from .two_node import (TwoNodeExtremes, TwoNodeTemperature, TwoNodeYear, TwoNodeYearlyExtremes, two_node_extremes_vs_beta,
+                       two_node_periodic, two_node_year, two_node_yearly_extremes)
 
 __all__ = [
     "ORBIT_RADIUS", "HEAT_CAPACITY",
@@ -27,6 +31,10 @@ __all__ = [
     "earth_ir_view_factor", "albedo_view_factor",
     "HeatLoads", "LoadFactors", "heat_loads", "load_factors",
     "julian_date", "solar_vector", "sun_mean_anomaly", "sun_right_ascension_declination", "beta_angle",
+    "earth_sun_distance", "solar_irradiance",
+    "MeanLoadEstimate", "MonteCarloEstimate", "albedo_view_factor_mc", "earth_ir_view_factor_mc", "mean_heat_load_mc",
+    "TwoNodeExtremes", "TwoNodeTemperature", "TwoNodeYear", "TwoNodeYearlyExtremes", "two_node_extremes_vs_beta",
+    "two_node_periodic", "two_node_year", "two_node_yearly_extremes",
     "YearlyExtremes", "beta_grid", "yearly_extremes",
     "OrbitHeatLoad", "PeriodicTemperature", "TemperatureExtremes", "extremes_vs_beta", "load_breakpoints",
     "mean_temperature", "orbit_heat_load", "periodic_temperature", "time_constant", "transient_temperature",
@@ -37,7 +45,7 @@ __all__ = [
 def __getattr__(name):
     """Load the presentation layers on first use (``ct.plots``, ``ct.widgets``), so that
     ``import cubesat_thermal`` stays light for scripts and tests."""
-    if name in ("plots", "widgets", "thermal", "fourier", "units"):
+    if name in ("plots", "widgets", "thermal", "fourier", "units", "raytrace", "two_node"):
         import importlib
 
         return importlib.import_module(f".{name}", __name__)

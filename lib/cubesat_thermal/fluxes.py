@@ -18,10 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import constants as k
-from .orbit import LOCAL_FROM_BODY, check_beta, check_radius, in_eclipse, sun_direction_local
-from .spacecraft import Spacecraft
+from .orbit import LOCAL_FROM_BODY, check_radius, check_single_beta, in_eclipse, sun_direction_local
+from .spacecraft import check_spacecraft
 from .viewfactors import albedo_view_factor, earth_ir_view_factor
-from ._validation import angles_1d
+from ._validation import angles_1d, scalar
 
 
 @dataclass(frozen=True)
@@ -68,42 +68,46 @@ class LoadFactors:
 
     def loads(self, spacecraft):
         """The :class:`HeatLoads` of ``spacecraft`` under this geometry."""
-        if not isinstance(spacecraft, Spacecraft):
-            raise ValueError(f"spacecraft must be a Spacecraft (see libertad2()), got {type(spacecraft).__name__}")
+        check_spacecraft(spacecraft)
         alpha, eps = spacecraft.absorptivity, spacecraft.emissivity
         return HeatLoads(self.true_anomaly, self.solar * alpha, self.albedo * alpha, self.earth_ir * eps)
 
 
-def load_factors(spacecraft, radius, beta, true_anomaly):
+def check_solar_constant(solar_constant):
+    """A solar irradiance I_s, W/m², positive and finite, as a float."""
+    return scalar("solar_constant", solar_constant, 0.0, np.inf, low_open=True, unit="W/m²")
+
+
+def load_factors(spacecraft, radius, beta, true_anomaly, solar_constant=k.SOLAR_CONSTANT):
     """The optics-free part of :func:`heat_loads`: face areas times irradiance times
     geometry. Solar A_i I_s cos b_i⁺ (Eqs 5, 6, zero in eclipse), albedo A_i γ I_s F̃_iE(ν)
     (Eq 21) and Earth IR A_i I_E F_iE (Eq 12), W, each (n, 6). Only the spacecraft's
-    face areas and normals are used."""
-    if not isinstance(spacecraft, Spacecraft):
-        raise ValueError(f"spacecraft must be a Spacecraft (see libertad2()), got {type(spacecraft).__name__}")
+    face areas and normals are used. ``solar_constant`` is I_s, W/m² (default the
+    paper's 1367 W/m²; see :func:`~cubesat_thermal.sun.solar_irradiance` for its
+    yearly variation): the solar and albedo factors are proportional to it."""
+    check_spacecraft(spacecraft)
     radius = check_radius(radius)
-    beta = check_beta(beta)
-    if beta.ndim:
-        raise ValueError(f"beta must be a single number, rad in [-pi/2, pi/2], got an array of shape {beta.shape}")
-    beta = float(beta)
+    beta = check_single_beta(beta)
     nu = angles_1d("true_anomaly", true_anomaly)
+    solar_constant = check_solar_constant(solar_constant)
     normals = face_normals_local(spacecraft)
     areas = spacecraft.areas
     sun = sun_direction_local(beta, nu)
     lit = ~in_eclipse(beta, nu, radius)
-    solar = areas * k.SOLAR_CONSTANT * np.clip(sun @ normals.T, 0.0, None) * lit[:, None]
-    albedo = areas * k.ALBEDO * k.SOLAR_CONSTANT * albedo_view_factor(normals[None, :, :], sun[:, None, :], radius)
+    solar = areas * solar_constant * np.clip(sun @ normals.T, 0.0, None) * lit[:, None]
+    albedo = areas * k.ALBEDO * solar_constant * albedo_view_factor(normals[None, :, :], sun[:, None, :], radius)
     earth_ir = areas * k.EARTH_IR * earth_ir_view_factor(face_tilts(spacecraft), radius)
     return LoadFactors(nu, solar, albedo, np.broadcast_to(earth_ir, solar.shape).copy())
 
 
-def heat_loads(spacecraft, radius, beta, true_anomaly):
+def heat_loads(spacecraft, radius, beta, true_anomaly, solar_constant=k.SOLAR_CONSTANT):
     """Solar, albedo and Earth-IR heat absorbed by each face along a circular orbit.
 
     ``spacecraft`` a :class:`Spacecraft`; ``radius`` the orbit radius, m; ``beta`` the
     angle between the orbit plane and the Sun, rad in [−π/2, π/2]; ``true_anomaly`` ν,
     rad, a number or 1-D array, measured from the orbit point nearest the Sun.
     Velocity-nadir attitude, Earth's cylindrical shadow, the paper's environment
-    (I_s = 1367 W/m², γ = 0.273, I_E = 213 W/m²). Returns :class:`HeatLoads` in W.
+    (I_s = 1367 W/m², γ = 0.273, I_E = 213 W/m²); ``solar_constant`` replaces I_s
+    (W/m²), which scales the solar and albedo loads. Returns :class:`HeatLoads` in W.
     """
-    return load_factors(spacecraft, radius, beta, true_anomaly).loads(spacecraft)
+    return load_factors(spacecraft, radius, beta, true_anomaly, solar_constant).loads(spacecraft)

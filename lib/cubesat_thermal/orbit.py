@@ -39,6 +39,14 @@ def check_beta(beta):
     return in_range("beta", beta, -np.pi / 2, np.pi / 2, unit="rad")
 
 
+def check_single_beta(beta):
+    """One β angle, rad in [−π/2, π/2], as a float (an array is refused)."""
+    beta = check_beta(beta)
+    if beta.ndim:
+        raise ValueError(f"beta must be a single number, rad in [-pi/2, pi/2], got an array of shape {beta.shape}")
+    return float(beta)
+
+
 @dataclass(frozen=True)
 class CircularOrbit:
     """A circular orbit of radius R (m), inclination i and RAAN Ω (rad, at epoch)."""

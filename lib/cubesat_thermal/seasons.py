@@ -78,7 +78,8 @@ def beta_grid(radius, step=np.radians(0.5)):
     return np.unique(np.concatenate([np.arange(0.0, np.pi / 2, float(step)), [xi, np.pi / 2]]))
 
 
-def yearly_extremes(spacecraft, orbit, launch, days, heat_capacity=k.HEAT_CAPACITY, beta_step=np.radians(0.5)):
+def yearly_extremes(spacecraft, orbit, launch, days, heat_capacity=k.HEAT_CAPACITY, beta_step=np.radians(0.5), *,
+                    solar_constant=k.SOLAR_CONSTANT):
     """The yearly extremes T_min(t) = T_min(β(t)) and T_max(t) = T_max(β(t)) (Fig 17), K.
 
     The paper's argument: β changes over months, the temperature settles within a few
@@ -91,6 +92,17 @@ def yearly_extremes(spacecraft, orbit, launch, days, heat_capacity=k.HEAT_CAPACI
     ``spacecraft`` a Spacecraft or a sequence differing only in surface optics;
     ``orbit`` a CircularOrbit (its raan is Ω₀ at launch); ``launch`` a UTC datetime;
     ``days`` days since launch (1-D).
+
+    ``solar_constant`` is the solar irradiance I_s: a number, W/m² (default the
+    paper's 1367 W/m², held all year), or a function of the Julian date returning W/m²,
+    such as :func:`~cubesat_thermal.sun.solar_irradiance` (I_s following the Earth–Sun
+    distance, ±3.4 %). For a function, I_s(t) is evaluated on the ``days``; the β sweep
+    is run at three irradiances, the smallest, middle and largest of the mission, and
+    each day's extremes are read at |β(t)| (linearly, as above) and then at I_s(t), by
+    the quadratic through the three (the extremes are smooth in I_s, and the spread is
+    a few per cent: within 1e-3 K of a direct solve at that I_s). Only the grid points
+    that bracket the |β(t)| of the mission are swept then, and ``sweep`` holds the three
+    sweeps, smallest I_s first.
     """
     from .thermal import extremes_vs_beta
 
@@ -104,10 +116,49 @@ def yearly_extremes(spacecraft, orbit, launch, days, heat_capacity=k.HEAT_CAPACI
     if asymmetric:
         raise ValueError("yearly_extremes reads the sweep at |beta|, so the left and right faces must have the same optics")
     grid = beta_grid(orbit.radius, beta_step)
-    sweep = extremes_vs_beta(spacecraft, orbit.radius, grid, heat_capacity)
     at = np.abs(beta)
+    if callable(solar_constant):
+        return _yearly_with_irradiance(spacecraft, orbit, launch, days, heat_capacity, grid, beta, solar_constant)
+    sweep = extremes_vs_beta(spacecraft, orbit.radius, grid, heat_capacity, solar_constant=solar_constant)
     t_min = np.apply_along_axis(lambda column: np.interp(at, grid, column), -1, np.atleast_2d(sweep.t_min))
     t_max = np.apply_along_axis(lambda column: np.interp(at, grid, column), -1, np.atleast_2d(sweep.t_max))
     if isinstance(spacecraft, Spacecraft):
         t_min, t_max = t_min[0], t_max[0]
     return YearlyExtremes(days=days, beta=beta, t_min=t_min, t_max=t_max, sweep=sweep)
+
+
+def _yearly_with_irradiance(spacecraft, orbit, launch, days, heat_capacity, grid, beta, irradiance_of):
+    """:func:`yearly_extremes` with I_s(t) = ``irradiance_of(julian date)``, W/m²."""
+    from .thermal import extremes_vs_beta
+
+    jd = julian_date(launch) + days
+    irradiance = in_range("solar_constant(jd)", irradiance_of(jd), 0.0, np.inf, low_open=True, unit="W/m²")
+    if irradiance.shape not in ((), days.shape):
+        raise ValueError(f"solar_constant(jd) must give one irradiance per day ({days.shape[0]}), "
+                         f"got shape {irradiance.shape}")
+    irradiance = np.broadcast_to(irradiance, days.shape)
+    nodes = np.unique([irradiance.min(), 0.5 * (irradiance.min() + irradiance.max()), irradiance.max()])
+    at = np.abs(beta)
+    # Only the grid points that bracket the visited |β| (the rest would never be read).
+    low = max(np.searchsorted(grid, at.min(), side="right") - 1, 0)
+    high = min(np.searchsorted(grid, at.max(), side="left") + 1, len(grid))
+    grid = grid[low:high]
+    sweeps = tuple(extremes_vs_beta(spacecraft, orbit.radius, grid, heat_capacity, solar_constant=float(node))
+                   for node in nodes)
+
+    def read(values):                                    # (nodes, S, n_grid) -> (nodes, S, n_days)
+        return np.stack([np.apply_along_axis(lambda column: np.interp(at, grid, column), -1, np.atleast_2d(v))
+                         for v in values])
+
+    t_min, t_max = read([sw.t_min for sw in sweeps]), read([sw.t_max for sw in sweeps])
+    # Lagrange weights of the nodes at each day's I_s (one node: weight 1).
+    weights = np.ones((len(nodes), len(days)))
+    for i, xi in enumerate(nodes):
+        for j, xj in enumerate(nodes):
+            if i != j:
+                weights[i] *= (irradiance - xj) / (xi - xj)
+    t_min = np.einsum("nd,nsd->sd", weights, t_min)
+    t_max = np.einsum("nd,nsd->sd", weights, t_max)
+    if isinstance(spacecraft, Spacecraft):
+        t_min, t_max = t_min[0], t_max[0]
+    return YearlyExtremes(days=days, beta=beta, t_min=t_min, t_max=t_max, sweep=sweeps)

@@ -101,6 +101,13 @@ class Spacecraft:
         raise ValueError(f"face must be one of {self.face_names}, got {name!r}")
 
 
+def check_spacecraft(spacecraft, name="spacecraft"):
+    """``spacecraft`` if it is a :class:`Spacecraft`, else a ValueError naming ``name``."""
+    if not isinstance(spacecraft, Spacecraft):
+        raise ValueError(f"{name} must be a Spacecraft (see libertad2()), got {type(spacecraft).__name__}")
+    return spacecraft
+
+
 def effective_area(areas, emissivity):
     """A_eff = Σ_i A_i ε_i (Eq 2), m², summed over the last axis."""
     return np.sum(np.asarray(areas) * np.asarray(emissivity), axis=-1)

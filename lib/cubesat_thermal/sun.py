@@ -35,6 +35,7 @@ import datetime as _dt
 import numpy as np
 
 from ._validation import _shown, real_array
+from .constants import SOLAR_CONSTANT
 
 # --- Appendix A, Table A1 (Fitzpatrick 2010), and Eq A1-A2 (Vallado 1997) ---------------
 
@@ -217,3 +218,45 @@ def solar_vector(jd):
          np.sin(declination)],
         axis=-1,
     )
+
+
+# --- The Earth–Sun distance and the solar irradiance (beyond the paper) -----------------
+
+def earth_sun_distance(jd):
+    """Earth–Sun distance r, au (in units of the semi-major axis a of the Earth's orbit),
+    at Julian date ``jd`` (days, any shape, within 1950-2050).
+
+    r/a = 1 − e cos E (E the eccentric anomaly) expanded in the eccentricity with
+    Kepler's equation E = M + e sin M + (e²/2) sin 2M + …:
+    r/a = 1 − e cos M − (e²/2)(cos 2M − 1) + O(e³), with e = e_E = 0.016711 and the mean
+    anomaly M of Appendix Eq A4 (:func:`sun_mean_anomaly`, the same M the paper uses for
+    the Sun's longitude). The dropped terms are below e³ ≈ 5e-6 au. The perihelion
+    (M = 0, r = 1 − e = 0.98329 au) falls in early January, the aphelion (M = π,
+    r = 1 + e) in early July. The Moon and the planets, which the mean elliptic orbit
+    leaves out, move the true geocentric distance by up to about 1e-4 au (7e-5 au over
+    2019-2020 against astropy's ephemeris, tests/test_real_sun.py) and the dates of
+    perihelion and aphelion by a day or two.
+    """
+    mean_anomaly = sun_mean_anomaly(jd)
+    e = EARTH_ORBIT_ECCENTRICITY
+    return 1.0 - e * np.cos(mean_anomaly) - 0.5 * e**2 * (np.cos(2.0 * mean_anomaly) - 1.0)
+
+
+def solar_irradiance(jd, solar_constant=SOLAR_CONSTANT):
+    """Solar irradiance I_s(t) = I_s,0 (1 au / r)², W/m², at Julian date ``jd`` (days,
+    any shape, within 1950-2050), r from :func:`earth_sun_distance`.
+
+    ``solar_constant`` I_s,0 is the irradiance at 1 au (default 1367 W/m², Anderson et
+    al. 2001, the value the paper holds fixed). The inverse-square law carries the
+    ±1.7 % swing of r into the ±3.4 % swing of I_s (Anderson et al. 2001): from
+    I_s,0/(1 − e)² = 1413.9 W/m² at perihelion in early January to
+    I_s,0/(1 + e)² = 1322.4 W/m² at aphelion in early July. Over a year the mean of
+    (a/r)² is 1/√(1 − e²) = 1.00014, so the mean irradiance is I_s,0 to 0.014 %.
+    Pass this function as ``solar_constant`` to
+    :func:`~cubesat_thermal.seasons.yearly_extremes` for the yearly extremes under the
+    real Sun.
+    """
+    solar_constant = float(real_array("solar_constant", solar_constant))
+    if not solar_constant > 0.0:
+        raise ValueError(f"solar_constant must lie in (0, inf) W/m², got {solar_constant!r}")
+    return solar_constant / earth_sun_distance(jd) ** 2

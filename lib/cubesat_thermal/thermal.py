@@ -60,9 +60,9 @@ from scipy.integrate import solve_ivp
 
 from . import constants as k
 from ._validation import angles_1d, real_array, scalar
-from .fluxes import face_normals_local, load_factors
-from .orbit import CircularOrbit, check_beta, check_radius
-from .spacecraft import Spacecraft
+from .fluxes import check_solar_constant, face_normals_local, load_factors
+from .orbit import CircularOrbit, check_beta, check_radius, check_single_beta
+from .spacecraft import Spacecraft, check_spacecraft
 
 #: Uniform anomalies at which the albedo load is sampled for its trigonometric
 #: interpolant (odd, so the interpolant has no Nyquist term), for every solver.
@@ -81,10 +81,6 @@ _MERGE = 1e-12          # breakpoints closer than this (rad) are one
 
 # --------------------------------------------------------------------------- checks
 
-def _check_spacecraft(spacecraft, name="spacecraft"):
-    if not isinstance(spacecraft, Spacecraft):
-        raise ValueError(f"{name} must be a Spacecraft (see libertad2()), got {type(spacecraft).__name__}")
-    return spacecraft
 
 
 def _check_heat_capacity(heat_capacity):
@@ -98,11 +94,6 @@ def _check_albedo_samples(albedo_samples):
     return int(samples)
 
 
-def _check_single_beta(beta):
-    beta = check_beta(beta)
-    if beta.ndim:
-        raise ValueError(f"beta must be a single number, rad in [-pi/2, pi/2], got an array of shape {beta.shape}")
-    return float(beta)
 
 
 # ------------------------------------------------------------------- load geometry
@@ -115,8 +106,8 @@ def load_breakpoints(spacecraft, radius, beta):
     180° + ξ, 270°, 360° (the paper's five subintervals, errata: the list in the paper
     omits [(180° + ξ)/ω, 270°/ω]).
     """
-    _check_spacecraft(spacecraft)
-    return _breakpoints(face_normals_local(spacecraft), check_radius(radius), _check_single_beta(beta))
+    check_spacecraft(spacecraft)
+    return _breakpoints(face_normals_local(spacecraft), check_radius(radius), check_single_beta(beta))
 
 
 def _breakpoints(normals, radius, beta):
@@ -163,7 +154,7 @@ class _Geometry:
     earth_ir: np.ndarray           # (6,)
 
     def check(self, spacecraft, name="spacecraft"):
-        _check_spacecraft(spacecraft, name)
+        check_spacecraft(spacecraft, name)
         if not (np.array_equal(spacecraft.areas, self.areas) and np.array_equal(spacecraft.normals, self.normals)):
             raise ValueError(f"{name} must have the same face areas and normals as the first spacecraft "
                              "(only the surface optics may differ)")
@@ -178,8 +169,9 @@ class _Geometry:
             earth_ir=float(eps @ self.earth_ir), effective_area=float(spacecraft.a_eff))
 
 
-def _geometry(spacecraft, radius, beta, albedo_samples):
-    """The optics-free :class:`_Geometry` of ``spacecraft``'s loads at one β."""
+def _geometry(spacecraft, radius, beta, albedo_samples, solar_constant=k.SOLAR_CONSTANT):
+    """The optics-free :class:`_Geometry` of ``spacecraft``'s loads at one β, for the
+    solar irradiance ``solar_constant`` (W/m², already checked)."""
     normals = face_normals_local(spacecraft)
     points = _breakpoints(normals, radius, beta)
     mid = 0.5 * (points[:-1] + points[1:])
@@ -188,8 +180,8 @@ def _geometry(spacecraft, radius, beta, albedo_samples):
     cos_xi = np.sqrt(1.0 - (k.EARTH_RADIUS / radius) ** 2)
     lit = (sun @ normals.T > 0.0) & ~(cb * np.cos(mid) < -cos_xi)[:, None]          # (J, 6)
     basis = np.stack([normals[:, 1] * sb, normals[:, 2] * cb, -normals[:, 0] * cb], axis=-1)   # (6, 3)
-    solar = (spacecraft.areas * k.SOLAR_CONSTANT * lit)[:, :, None] * basis[None]
-    albedo, earth_ir = _albedo_samples(spacecraft, normals, radius, beta, albedo_samples)
+    solar = (spacecraft.areas * solar_constant * lit)[:, :, None] * basis[None]
+    albedo, earth_ir = _albedo_samples(spacecraft, normals, radius, beta, albedo_samples, solar_constant)
     spectrum = np.fft.rfft(albedo, axis=0) / albedo_samples                         # (K + 1, 6)
     cosine = 2.0 * spectrum.real
     cosine[0] *= 0.5
@@ -207,7 +199,7 @@ def _mirror_partners(normals):
     return np.argmax(match, axis=1) if np.all(match.sum(axis=1) == 1) else None
 
 
-def _albedo_samples(spacecraft, normals, radius, beta, count):
+def _albedo_samples(spacecraft, normals, radius, beta, count, solar_constant=k.SOLAR_CONSTANT):
     """Albedo load factors (W per unit α) at ν_j = 2πj/count, shape (count, 6), and the
     Earth-IR factors (W per unit ε), shape (6,), from
     :func:`~cubesat_thermal.fluxes.load_factors`.
@@ -220,10 +212,10 @@ def _albedo_samples(spacecraft, normals, radius, beta, count):
     grid = np.arange(count) * (_TWO_PI / count)
     partner = _mirror_partners(normals)
     if partner is None:
-        factors = load_factors(spacecraft, radius, beta, grid)
+        factors = load_factors(spacecraft, radius, beta, grid, solar_constant)
         return factors.albedo, factors.earth_ir[0].copy()
     half = count // 2                                      # count = 2 half + 1
-    factors = load_factors(spacecraft, radius, beta, grid[:half + 1])
+    factors = load_factors(spacecraft, radius, beta, grid[:half + 1], solar_constant)
     areas = spacecraft.areas
     albedo = np.empty((count, len(areas)))
     albedo[:half + 1] = factors.albedo
@@ -298,15 +290,18 @@ class OrbitHeatLoad:
         return float(solar / _TWO_PI + self.albedo_cosine[0] + self.earth_ir)
 
 
-def orbit_heat_load(spacecraft, radius, beta, albedo_samples=ALBEDO_SAMPLES):
+def orbit_heat_load(spacecraft, radius, beta, albedo_samples=ALBEDO_SAMPLES, *, solar_constant=k.SOLAR_CONSTANT):
     """The total heat load Q_tot(ν) (Eq 3) of ``spacecraft`` on a circular orbit of
     radius ``radius`` (m) at angle ``beta`` (rad, in [−π/2, π/2]) to the Sun, as an
     :class:`OrbitHeatLoad` (W, callable at any true anomaly ν in rad).
     ``albedo_samples`` (odd, ≥ 9) uniform anomalies sample the albedo load.
+    ``solar_constant`` is I_s, W/m² (default the paper's 1367 W/m²), to which the solar
+    and albedo loads are proportional.
     """
-    _check_spacecraft(spacecraft)
-    radius, beta = check_radius(radius), _check_single_beta(beta)
-    return _geometry(spacecraft, radius, beta, _check_albedo_samples(albedo_samples)).load(spacecraft)
+    check_spacecraft(spacecraft)
+    radius, beta = check_radius(radius), check_single_beta(beta)
+    return _geometry(spacecraft, radius, beta, _check_albedo_samples(albedo_samples),
+                     check_solar_constant(solar_constant)).load(spacecraft)
 
 
 # ---------------------------------------------------------------- T0 and τ (Eqs 28, 32)
@@ -389,8 +384,8 @@ def transient_temperature(spacecraft, radius, beta, t_end, t_initial, heat_capac
     [0, t_end]) is given, the solution there from each segment's RK45 dense output
     (the same steps: asking for output does not change the solution).
     """
-    _check_spacecraft(spacecraft)
-    radius, beta = check_radius(radius), _check_single_beta(beta)
+    check_spacecraft(spacecraft)
+    radius, beta = check_radius(radius), check_single_beta(beta)
     t_end = scalar("t_end", t_end, 0.0, np.inf, low_open=True, unit="s")
     t_initial = scalar("t_initial", t_initial, 0.0, np.inf, low_open=True, unit="K")
     heat_capacity = _check_heat_capacity(heat_capacity)
@@ -698,7 +693,7 @@ def _solve_periodic(geometries, crafts, omega, heat_capacity, steps):
 
 
 def periodic_temperature(spacecraft, radius, beta, heat_capacity=k.HEAT_CAPACITY, *, steps=PERIODIC_STEPS,
-                         albedo_samples=ALBEDO_SAMPLES):
+                         albedo_samples=ALBEDO_SAMPLES, solar_constant=k.SOLAR_CONSTANT):
     """The asymptotic periodic temperature T_β(t) of Eq 1 (Figs 8, 9b), found directly.
 
     Periodic collocation (Hermite–Simpson, order 4) on ``steps`` steps per orbit that
@@ -711,14 +706,16 @@ def periodic_temperature(spacecraft, radius, beta, heat_capacity=k.HEAT_CAPACITY
 
     ``spacecraft`` a :class:`Spacecraft`; ``radius`` the orbit radius, m; ``beta`` rad
     in [−π/2, π/2]; ``heat_capacity`` C, J/K; ``albedo_samples`` as in
-    :func:`orbit_heat_load`. Returns a :class:`PeriodicTemperature` (K, s, rad, W)
-    carrying T0 (Eqs 28, 29) and τ (Eq 32) as well.
+    :func:`orbit_heat_load`; ``solar_constant`` I_s, W/m² (default 1367 W/m²).
+    Returns a :class:`PeriodicTemperature` (K, s, rad, W) carrying T0 (Eqs 28, 29) and
+    τ (Eq 32) as well.
     """
-    _check_spacecraft(spacecraft)
-    radius, beta = check_radius(radius), _check_single_beta(beta)
+    check_spacecraft(spacecraft)
+    radius, beta = check_radius(radius), check_single_beta(beta)
     heat_capacity = _check_heat_capacity(heat_capacity)
     steps = int(scalar("steps", steps, 8, np.inf))
-    geometry = _geometry(spacecraft, radius, beta, _check_albedo_samples(albedo_samples))
+    geometry = _geometry(spacecraft, radius, beta, _check_albedo_samples(albedo_samples),
+                         check_solar_constant(solar_constant))
     omega = np.sqrt(k.EARTH_MU / radius**3)
     start, width, h, t, tm, fs, fe, q0, t0 = _solve_periodic([geometry], [spacecraft], omega, heat_capacity, steps)
     t, tm, fs, fe, h = t[0, 0], tm[0, 0], fs[0, 0], fe[0, 0], h[0, 0]
@@ -744,7 +741,7 @@ class TemperatureExtremes:
     t_max: np.ndarray
 
 
-def extremes_vs_beta(spacecraft, radius, betas, heat_capacity=k.HEAT_CAPACITY):
+def extremes_vs_beta(spacecraft, radius, betas, heat_capacity=k.HEAT_CAPACITY, *, solar_constant=k.SOLAR_CONSTANT):
     """T_min(β) and T_max(β) of the periodic solution of Eq 1 (Fig 16), K.
 
     ``spacecraft`` is a :class:`Spacecraft`, or a sequence of them that differ only in
@@ -752,7 +749,7 @@ def extremes_vs_beta(spacecraft, radius, betas, heat_capacity=k.HEAT_CAPACITY):
     the geometry of the loads (eclipse, terminators, albedo view factors from
     :func:`~cubesat_thermal.fluxes.load_factors`) is computed once per β and reused for
     every finish. ``radius`` m; ``betas`` rad in [−π/2, π/2], a number or 1-D array;
-    ``heat_capacity`` J/K.
+    ``heat_capacity`` J/K; ``solar_constant`` I_s, W/m² (default 1367 W/m²).
 
     All (spacecraft, β) cases are solved together, as one array, by the periodic
     collocation of :func:`periodic_temperature` (same steps and loads, so the same
@@ -768,12 +765,13 @@ def extremes_vs_beta(spacecraft, radius, betas, heat_capacity=k.HEAT_CAPACITY):
                          f"got {type(spacecraft).__name__}") from None
     if not crafts:
         raise ValueError("spacecraft must be a Spacecraft or a non-empty sequence of them, got an empty sequence")
-    _check_spacecraft(crafts[0], "spacecraft[0]" if several else "spacecraft")
+    check_spacecraft(crafts[0], "spacecraft[0]" if several else "spacecraft")
     radius = check_radius(radius)
     betas = angles_1d("betas", betas)
     check_beta(betas)
     heat_capacity = _check_heat_capacity(heat_capacity)
-    geometries = [_geometry(crafts[0], radius, float(b), ALBEDO_SAMPLES) for b in betas]
+    solar_constant = check_solar_constant(solar_constant)
+    geometries = [_geometry(crafts[0], radius, float(b), ALBEDO_SAMPLES, solar_constant) for b in betas]
     for i, craft in enumerate(crafts[1:], 1):
         geometries[0].check(craft, f"spacecraft[{i}]")
     omega = np.sqrt(k.EARTH_MU / radius**3)

@@ -1,3 +1,384 @@
-"""Figures of a chapter (filled in with the chapter)."""
+"""Figures of chapter 11, beyond the paper: Monte Carlo ray tracing against the
+quadrature (Table 2, Fig 7, convergence, the error it leaves in T0), the two-node model
+of an insulated satellite (an orbit, a year), and the yearly extremes of Fig 17 under
+the real, varying Sun.
 
-__all__ = []
+>>> import cubesat_thermal as ct
+>>> rows = ct.plots.table2_rows(ct.libertad2(), ct.ORBIT_RADIUS, counts=(1000,), seed=1)
+>>> [row["face"] for row in rows][:3], round(rows[-1]["exact"], 4)
+(['front', 'bottom', 'left'], 1.9295)
+
+Everything arrives in SI as the library returns it; axes speak rays, degrees of true
+anomaly, days, °C and W/m².
+"""
+
+import datetime as _dt
+
+import numpy as np
+from matplotlib.lines import Line2D
+
+from .. import constants as k
+from ..fluxes import face_normals_local, face_tilts
+from ..orbit import sun_direction_local
+from ..raytrace import (albedo_view_factor_mc, earth_ir_view_factor_mc, mean_heat_load_mc, ray_scores,
+                        running_estimate)
+from ..spacecraft import operating_range
+from ..sun import earth_sun_distance, julian_date, solar_irradiance
+from ..units import celsius
+from ..viewfactors import albedo_view_factor, earth_ir_view_factor
+from .extremes import BAND_COLOR, BRANCH_COLORS, EMISSIVITY_LINESTYLES
+from .style import ECLIPSE_COLOR, WIDE, degree_axis, new_figure
+
+__all__ = ["TABLE_2_EQ_12", "TABLE_2_ESATAN", "table2_rows", "esatan_ray_estimate", "log_counts",
+           "draw_mc_convergence", "mc_convergence_figure", "mc_albedo_figure", "t0_error_rows", "t0_error_figure",
+           "draw_two_node_orbit", "two_node_orbit_figure", "two_node_year_figure", "solar_irradiance_figure",
+           "real_sun_extremes_figure", "COUPLING_COLORS"]
+
+#: The paper's Table 2, W, face order front, bottom, left, top, right, rear: the Eq 12
+#: column and the ESATAN (Monte Carlo ray tracing) column.
+TABLE_2_EQ_12 = (0.0243, 0.2571, 0.8119, 0.0, 0.8119, 0.0243)
+TABLE_2_ESATAN = (0.0242, 0.2585, 0.8006, 0.0, 0.8404, 0.0247)
+
+#: One colour per coupling case of the two-node figures, strongest first.
+COUPLING_COLORS = ("#222222", "#d98c00", "#3a78c2", "#59a14f", "#b07aa1")
+
+_MONTHS = ("Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec")
+
+
+def log_counts(n_max, per_decade=8, n_min=10):
+    """Ray counts from ``n_min`` to ``n_max``, evenly spaced in log, integers, unique."""
+    decades = np.log10(n_max / n_min)
+    counts = np.unique(np.round(n_min * 10 ** np.linspace(0.0, decades, int(per_decade * decades) + 1)).astype(int))
+    return counts[counts <= n_max]
+
+
+# ------------------------------------------------------------------ ray tracing
+
+def table2_rows(spacecraft, radius, counts=(1_000, 10_000, 100_000, 1_000_000), seed=2018):
+    """Table 2 recomputed: one dict per face, then a ``total`` row, with ``face``;
+    ``exact`` W (Eq 12 with the library's closed-form F_iE); ``eq12`` and ``esatan`` W
+    (the paper's two columns); and for each ray count N in ``counts`` the ray-traced
+    Q_E,i = ε_i A_i I_E F_iE ``mc[N]`` W with its standard error ``mc_error[N]`` W (the
+    faces traced together, one seed per N derived from ``seed``)."""
+    weight = spacecraft.emissivity * spacecraft.areas * k.EARTH_IR
+    exact = weight * earth_ir_view_factor(face_tilts(spacecraft), radius)
+    normals = face_normals_local(spacecraft)
+    mc = {}
+    for i, n in enumerate(counts):
+        estimate = earth_ir_view_factor_mc(normals, radius, int(n), seed=seed + i)
+        mc[int(n)] = (weight * estimate.estimate, weight * estimate.standard_error)
+    rows = []
+    for f, name in enumerate(spacecraft.face_names):
+        rows.append({"face": name, "exact": float(exact[f]), "eq12": TABLE_2_EQ_12[f], "esatan": TABLE_2_ESATAN[f],
+                     "mc": {n: float(v[0][f]) for n, v in mc.items()},
+                     "mc_error": {n: float(v[1][f]) for n, v in mc.items()}})
+    rows.append({"face": "total", "exact": float(exact.sum()), "eq12": float(sum(TABLE_2_EQ_12)),
+                 "esatan": float(sum(TABLE_2_ESATAN)),
+                 "mc": {n: float(v[0].sum()) for n, v in mc.items()},
+                 "mc_error": {n: float(np.sqrt(np.sum(v[1] ** 2))) for n, v in mc.items()}})
+    return rows
+
+
+def esatan_ray_estimate(spacecraft, radius):
+    """How many rays per face the ESATAN column of Table 2 looks like, if its departures
+    from Eq 12 are Monte Carlo noise alone. A face with view factor F, traced with N
+    rays, has relative standard error s/√N with s = √((1 − F)/F); the maximum-likelihood
+    N for the five faces that see the Earth is 5 / Σ (δ_i/s_i)², δ_i the relative
+    departures. Returns (N, dict face -> δ_i, dict face -> δ_i √N / s_i, the departure in
+    standard errors at that N). A rough number: five samples, and the printed values'
+    rounding (±0.00005 W) is itself 0.2 % of the front and rear faces."""
+    f = earth_ir_view_factor(face_tilts(spacecraft), radius)
+    weight = spacecraft.emissivity * spacecraft.areas * k.EARTH_IR
+    exact = weight * f
+    seen = f > 0
+    delta = np.where(seen, np.asarray(TABLE_2_ESATAN) / np.where(seen, exact, 1.0) - 1.0, 0.0)
+    s = np.sqrt(np.where(seen, (1.0 - f) / np.where(seen, f, 1.0), 0.0))
+    n = seen.sum() / np.sum((delta[seen] / s[seen]) ** 2)
+    names = spacecraft.face_names
+    return (float(n), {names[i]: float(delta[i]) for i in np.nonzero(seen)[0]},
+            {names[i]: float(delta[i] * np.sqrt(n) / s[i]) for i in np.nonzero(seen)[0]})
+
+
+def draw_mc_convergence(ax, counts, running, exact, title="", repeats=None):
+    """One run's convergence on log-log axes: |estimate − exact| after n rays (thin),
+    the standard error (thick), a c/√n line through the last standard error (dashed);
+    ``repeats`` (counts, rms error) adds the root-mean-square error over independent
+    runs as dots. ``running`` a MonteCarloEstimate of arrays over ``counts``."""
+    counts = np.asarray(counts)
+    error = np.abs(np.asarray(running.estimate) - exact)
+    ax.loglog(counts, np.where(error > 0, error, np.nan), color="0.55", lw=0.9, label="|error| of one run")
+    ax.loglog(counts, running.standard_error, color="#b23a48", lw=2.0, label="standard error (from the run)")
+    c = running.standard_error[-1] * np.sqrt(counts[-1])
+    ax.loglog(counts, c / np.sqrt(counts), color="k", ls="--", lw=1.0, label=r"$\propto 1/\sqrt{N}$")
+    if repeats is not None:
+        ax.loglog(repeats[0], repeats[1], "o", color="#3a78c2", ms=5, label="rms error of 8 independent runs")
+    ax.set_xlabel("rays $N$")
+    ax.set_ylabel("error of the view factor (–)")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7, loc="lower left")
+    return ax
+
+
+def mc_convergence_figure(radius=k.ORBIT_RADIUS, n_rays=10**6, seed=11, repeats=8):
+    """The Monte Carlo error against the ray count N, log-log: (a) F_iE of a side face
+    (the left face, Eq 17), (b) F̃_2E of the bottom face at ν = 60°, β = 0 (Fig 7). Each
+    panel: one run of ``n_rays`` rays read after every n (thin: |estimate − quadrature|;
+    thick: its standard error), the 1/√N line, and the rms error over ``repeats``
+    independent runs at each decade (dots), which follows the standard error."""
+    side = np.array([0.0, 1.0, 0.0])
+    sun = sun_direction_local(0.0, [np.radians(60.0)])[0]
+    bottom = np.array([0.0, 0.0, -1.0])
+    cases = [(side, None, float(earth_ir_view_factor(np.pi / 2, radius)), r"(a) infrared $F_{iE}$, side face"),
+             (bottom, sun, float(albedo_view_factor(bottom, sun, radius)),
+              r"(b) albedo $\tilde F_{2E}$, bottom face, $\nu = 60°$")]
+    counts = log_counts(n_rays)
+    decades = 10 ** np.arange(2, int(np.log10(n_rays)) + 1)
+    fig, axes = new_figure((9.0, 3.8), ncols=2, sharey=True)
+    for ax, (normal, s, exact, title), offset in zip(axes, cases, (0, 1000)):
+        scores = ray_scores(normal, radius, n_rays, seed=seed + offset, sun=s)
+        run = running_estimate(scores, counts)
+        rms = []
+        for n in decades:
+            errors = [((albedo_view_factor_mc(normal, s, radius, int(n), seed=seed + offset + 1 + r).estimate
+                        if s is not None else earth_ir_view_factor_mc(normal, radius, int(n),
+                                                                      seed=seed + offset + 1 + r).estimate) - exact)
+                      for r in range(repeats)]
+            rms.append(np.sqrt(np.mean(np.square(errors))))
+        draw_mc_convergence(ax, counts, run, exact, title, repeats=(decades, np.array(rms)))
+    axes[1].set_ylabel("")
+    return fig
+
+
+def mc_albedo_figure(radius=k.ORBIT_RADIUS, counts=(1_000, 100_000), seed=7, nu_step_deg=15.0):
+    """Fig 7 ray traced: the bottom face's albedo view factor F̃_2E(ν) at β = 0 from
+    the quadrature (line) and from ``counts`` rays (markers with ±2 standard errors),
+    every ``nu_step_deg``; below, the departures from the quadrature in units of the
+    standard error. The rays of one count are shared by all ν (common random numbers),
+    so their errors move together."""
+    bottom = np.array([0.0, 0.0, -1.0])
+    nu_line = np.radians(np.linspace(0.0, 360.0, 721))
+    exact_line = albedo_view_factor(bottom, sun_direction_local(0.0, nu_line), radius)
+    nu = np.radians(np.arange(0.0, 360.0 + nu_step_deg / 2, nu_step_deg))
+    sun = sun_direction_local(0.0, nu)
+    exact = albedo_view_factor(bottom, sun, radius)
+    fig, (top, low) = new_figure((7.0, 5.2), nrows=2, sharex=True, gridspec_kw={"height_ratios": [2.2, 1.0]})
+    top.plot(np.degrees(nu_line), exact_line, color="k", lw=1.4, label="quadrature (Eq 24)")
+    markers = ("o", "s", "^")
+    colors = ("#d98c00", "#3a78c2", "#59a14f")
+    for i, n in enumerate(counts):
+        mc = albedo_view_factor_mc(bottom, sun, radius, int(n), seed=seed + i)
+        shift = (i - (len(counts) - 1) / 2) * 1.6
+        top.errorbar(np.degrees(nu) + shift, mc.estimate, yerr=2 * mc.standard_error, fmt=markers[i % 3], ms=4,
+                     color=colors[i % 3], capsize=2, lw=1.0, label=f"ray traced, $N$ = {n:,} (±2 s.e.)")
+        z = np.where(mc.standard_error > 0, (mc.estimate - exact) / np.where(mc.standard_error > 0,
+                                                                            mc.standard_error, 1.0), np.nan)
+        low.plot(np.degrees(nu) + shift, z, markers[i % 3], color=colors[i % 3], ms=4)
+    low.axhspan(-2, 2, color="0.9", lw=0, zorder=0)
+    low.axhline(0.0, color="k", lw=0.8)
+    low.set_ylabel("(MC − quadrature)\n/ standard error")
+    low.set_ylim(-4, 4)
+    top.set_ylabel(r"albedo view factor $\tilde F_{2E}$ (–)")
+    top.set_ylim(bottom=-0.02)
+    top.legend(fontsize=8)
+    top.set_title(r"bottom face, $\beta = 0$ (the paper's Fig 7)", fontsize=10)
+    degree_axis(low)
+    return fig
+
+
+def t0_error_rows(spacecraft, radius, beta, counts, seed=2010):
+    """The ray-traced mean load Q0 and T0 (:func:`~cubesat_thermal.raytrace.mean_heat_load_mc`)
+    at each ray count of ``counts``: a list of MeanLoadEstimate, one seed per count."""
+    return [mean_heat_load_mc(spacecraft, radius, beta, int(n), seed=seed + i) for i, n in enumerate(counts)]
+
+
+def t0_error_figure(estimates, target=0.2):
+    """The statistical error of T0 (Eq 28) against the rays per face: the 1-σ error
+    σ_T0 = T0 σ_Q0/(4 Q0) of each MeanLoadEstimate in ``estimates`` (line), the actual
+    |T0 − T0 exact| of each run (dots), and the ``target`` K (ESATAN's 0.2 °C offset in
+    the paper's Fig 15) with the ray count that reaches it."""
+    counts = np.array([e.n_rays for e in estimates])
+    sigma = np.array([e.t0_standard_error for e in estimates])
+    actual = np.array([abs(e.t0 - e.t0_exact) for e in estimates])
+    needed = estimates[-1].rays_for(target)
+    fig, ax = new_figure(WIDE)
+    ax.loglog(counts, sigma, color="#b23a48", lw=2.0, marker=".", label=r"1-$\sigma$ error of $T_0$")
+    ax.loglog(counts, np.where(actual > 0, actual, np.nan), "o", color="#3a78c2", ms=5,
+              label=r"$|T_0^{MC} - T_0|$ of each run")
+    ax.axhline(target, color="0.3", ls="--", lw=1.0)
+    ax.axvline(needed, color="0.3", ls=":", lw=1.0)
+    ax.annotate(f"{target:g} K at N ≈ {needed:,.0f} rays per face", (needed, target), xytext=(-6, -16),
+                textcoords="offset points", fontsize=9, ha="right")
+    ax.set_xlabel("rays per face $N$")
+    ax.set_ylabel(r"error of $T_0$ (K)")
+    ax.legend(fontsize=8, loc="upper right")
+    return fig
+
+
+# ------------------------------------------------------------------ two nodes
+
+def draw_two_node_orbit(axes, cases, single=None, eclipse=None):
+    """Shell (``axes[0]``) and component (``axes[1]``) temperatures over one orbit, °C
+    against ν in degrees, one colour per (label, TwoNodeTemperature) of ``cases``; the
+    single node's PeriodicTemperature ``single`` dashed; ``eclipse`` (start, stop) deg
+    shaded."""
+    for ax, which, name in zip(axes, ("shell_temperature", "component_temperature"), ("shell", "components")):
+        if eclipse is not None:
+            ax.axvspan(*eclipse, color=ECLIPSE_COLOR, lw=0, zorder=0)
+        for (label, result), color in zip(cases, COUPLING_COLORS):
+            ax.plot(np.degrees(result.true_anomaly), celsius(getattr(result, which)), color=color, lw=1.6,
+                    label=label)
+        if single is not None:
+            ax.plot(np.degrees(single.true_anomaly), celsius(single.temperature), color="#b23a48", ls=(0, (2, 2)),
+                    lw=1.3, label="single node", zorder=5)
+        degree_axis(ax)
+        ax.set_ylabel("temperature (°C)")
+    axes[0].legend(fontsize=7, loc="upper right")
+    return axes
+
+
+def two_node_orbit_figure(cases, single=None, radius=k.ORBIT_RADIUS, beta=0.0):
+    """Two nodes over one orbit: (a) the shell's temperature T_s, (b) the components'
+    T_c, for each (label, TwoNodeTemperature) of ``cases``, beside the single node
+    (dashed) of the same total heat capacity. The eclipse at ``beta`` is shaded."""
+    from ..orbit import eclipse_half_arc
+
+    half = np.degrees(eclipse_half_arc(radius, beta))
+    fig, axes = new_figure((9.0, 3.8), ncols=2, sharey=True)
+    draw_two_node_orbit(axes, cases, single, (180.0 - half, 180.0 + half) if half > 0 else None)
+    axes[0].set_title("(a) outer shell", fontsize=10)
+    axes[1].set_title("(b) internal components", fontsize=10)
+    axes[1].set_ylabel("")
+    return fig
+
+
+def two_node_year_figure(panels, band=None):
+    """The components' yearly extremes: one panel per (title, single-node YearlyExtremes
+    of one spacecraft, [(label, TwoNodeYearlyExtremes), ...]) of ``panels``; T_max(t) red
+    and T_min(t) blue, the single node dashed grey, each coupling in its line style;
+    Table 1's band (``band`` K, default 0 °C to 60 °C) shaded. One legend below."""
+    band = operating_range() if band is None else band
+    fig, axes = new_figure((9.0, 4.4), ncols=len(panels), sharey=True)
+    axes = np.atleast_1d(axes)
+    styles = ("-", "-.", ":")
+    for ax, (title, single, cases) in zip(axes, panels):
+        low, high = celsius(band[0]), celsius(band[1])
+        ax.axhspan(low, high, color=BAND_COLOR, alpha=0.12, lw=0, zorder=0)
+        for level in (low, high):
+            ax.axhline(level, color=BAND_COLOR, lw=0.8, zorder=0.5)
+        ax.plot(single.days, celsius(single.t_max), color="0.4", ls="--", lw=1.2)
+        ax.plot(single.days, celsius(single.t_min), color="0.4", ls="--", lw=1.2)
+        for (label, year), style in zip(cases, styles):
+            ax.plot(year.days, celsius(year.component_t_max), color=BRANCH_COLORS["t_max"], ls=style, lw=1.6)
+            ax.plot(year.days, celsius(year.component_t_min), color=BRANCH_COLORS["t_min"], ls=style, lw=1.6)
+        ax.set_xlim(single.days[0], single.days[-1])
+        ax.set_xlabel("time since deployment $t$ (days)")
+        ax.set_title(title, fontsize=10)
+    handles = [Line2D([], [], color="0.4", ls="--", lw=1.2, label="single node")]
+    handles += [Line2D([], [], color="0.2", ls=style, lw=1.6, label=f"components, {label}")
+                for (label, _), style in zip(panels[0][2], styles)]
+    handles += [Line2D([], [], color=BRANCH_COLORS["t_max"], lw=1.6, label=r"$T_{max}$"),
+                Line2D([], [], color=BRANCH_COLORS["t_min"], lw=1.6, label=r"$T_{min}$")]
+    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=8, frameon=False)
+    axes[0].set_ylabel("temperature (°C)")
+    return fig
+
+
+# ------------------------------------------------------------------ the real Sun
+
+def _month_axis(ax, launch, days):
+    """Month names on a top axis for days since ``launch``."""
+    ticks, labels = [], []
+    month = _dt.datetime(launch.year, launch.month, 1)
+    while True:
+        offset = (month - launch).total_seconds() / k.SECONDS_PER_DAY
+        if offset > days[-1]:
+            break
+        if offset >= days[0]:
+            ticks.append(offset)
+            labels.append(f"{_MONTHS[month.month - 1]}\n{month.year}" if month.month == 1 or not labels
+                          else _MONTHS[month.month - 1])
+        month = _dt.datetime(month.year + (month.month == 12), month.month % 12 + 1, 1)
+    top = ax.secondary_xaxis("top")
+    top.set_xticks(ticks)
+    top.set_xticklabels(labels, fontsize=7)
+    top.tick_params(length=3)
+    return top
+
+
+def solar_irradiance_figure(launch, days):
+    """I_s(t) over the mission (:func:`~cubesat_thermal.sun.solar_irradiance`), W/m²,
+    against days since ``launch`` (a UTC datetime), with the constant 1367 W/m² of the
+    paper, ±3.4 % dotted, perihelion and aphelion marked, and the Earth–Sun distance in
+    au on the right axis."""
+    days = np.asarray(days, dtype=float)
+    jd = julian_date(launch) + days
+    irradiance = solar_irradiance(jd)
+    fig, ax = new_figure(WIDE)
+    ax.plot(days, irradiance, color="#d98c00", lw=2.0, label=r"$I_s(t) = 1367\ \mathrm{W/m^2}\,(1\,\mathrm{au}/r)^2$")
+    ax.axhline(k.SOLAR_CONSTANT, color="0.3", ls="--", lw=1.0, label="1367 W/m² (the paper)")
+    for sign in (1, -1):
+        ax.axhline(k.SOLAR_CONSTANT * (1 + sign * 0.034), color="0.5", ls=":", lw=0.9,
+                   label="±3.4 %" if sign > 0 else None)
+    fine = np.linspace(days[0], days[-1], int(100 * (days[-1] - days[0])) + 1)      # every 0.01 day
+    fine_irradiance = solar_irradiance(julian_date(launch) + fine)
+    for index, name, offset in ((np.argmax(fine_irradiance), "perihelion", (-12, -30)),
+                                (np.argmin(fine_irradiance), "aphelion", (8, 4))):
+        when = launch + _dt.timedelta(days=float(fine[index]))
+        ax.plot(fine[index], fine_irradiance[index], "o", color="#b23a48", ms=5)
+        ax.annotate(f"{name}\n{when:%d %b %Y}", (fine[index], fine_irradiance[index]), xytext=offset,
+                    textcoords="offset points", fontsize=8, ha="right" if offset[0] < 0 else "left")
+    ax.set_xlim(days[0], days[-1])
+    ax.set_xlabel("time since deployment $t$ (days)")
+    ax.set_ylabel(r"solar irradiance $I_s$ (W/m²)")
+    right = ax.secondary_yaxis("right", functions=(lambda s: np.sqrt(k.SOLAR_CONSTANT / np.clip(s, 1.0, None)),
+                                                   lambda r: k.SOLAR_CONSTANT / np.clip(r, 1e-3, None) ** 2))
+    right.set_ylabel("Earth–Sun distance $r$ (au)")
+    _month_axis(ax, launch, days)
+    ax.set_ylim(1305.0, 1428.0)
+    ax.legend(fontsize=8, loc="lower right")
+    return fig
+
+
+def real_sun_extremes_figure(constant, real, emissivities, launch=None, band=None):
+    """Fig 17 with and without the Earth–Sun distance: (a) T_max(t) and T_min(t) with
+    I_s fixed at 1367 W/m² (thin, dashed grey) and with I_s(t) (coloured, the paper's
+    line style per ε_u of ``emissivities``), Table 1's band shaded; (b) the change each
+    branch undergoes, real − constant, K. ``constant`` and ``real`` are YearlyExtremes of
+    the same spacecraft list; ``launch`` (a datetime) adds month names."""
+    band = operating_range() if band is None else band
+    fig, (top, low) = new_figure((7.5, 6.4), nrows=2, sharex=True, gridspec_kw={"height_ratios": [2.0, 1.0]})
+    days = np.asarray(real.days, dtype=float)
+    lo, hi = celsius(band[0]), celsius(band[1])
+    top.axhspan(lo, hi, color=BAND_COLOR, alpha=0.12, lw=0, zorder=0)
+    for level in (lo, hi):
+        top.axhline(level, color=BAND_COLOR, lw=0.8, zorder=0.5)
+    rows = lambda x: np.atleast_2d(np.asarray(x, dtype=float))
+    for i, e in enumerate(emissivities):
+        style = EMISSIVITY_LINESTYLES[i]
+        for branch in ("t_max", "t_min"):
+            base = rows(getattr(constant, branch))[i]
+            new = rows(getattr(real, branch))[i]
+            top.plot(days, celsius(base), color="0.55", ls=style, lw=1.0)
+            top.plot(days, celsius(new), color=BRANCH_COLORS[branch], ls=style, lw=1.6)
+            low.plot(days, new - base, color=BRANCH_COLORS[branch], ls=style, lw=1.4)
+    handles = [Line2D([], [], color=BRANCH_COLORS["t_max"], lw=1.6, label=r"$T_{max}$, $I_s(t)$"),
+               Line2D([], [], color=BRANCH_COLORS["t_min"], lw=1.6, label=r"$T_{min}$, $I_s(t)$"),
+               Line2D([], [], color="0.55", lw=1.0, label=r"$I_s$ = 1367 W/m² (the paper)")]
+    handles += [Line2D([], [], color="0.2", ls=EMISSIVITY_LINESTYLES[i], lw=1.4, label=rf"$\varepsilon_u$ = {e:g}")
+                for i, e in enumerate(emissivities)]
+    top.legend(handles=handles, fontsize=7, loc="center left", ncol=1)
+    top.set_ylabel("temperature (°C)")
+    low.axhline(0.0, color="k", lw=0.8)
+    low.set_ylabel("real − constant (K)")
+    low.set_xlabel("time since deployment $t$ (days)")
+    low.set_xlim(days[0], days[-1])
+    if launch is not None:
+        _month_axis(top, launch, days)
+        fine = np.linspace(days[0], days[-1], int(100 * (days[-1] - days[0])) + 1)
+        r = earth_sun_distance(julian_date(launch) + fine)
+        for day, name in ((fine[np.argmin(r)], "perihelion"), (fine[np.argmax(r)], "aphelion")):
+            for ax in (top, low):
+                ax.axvline(day, color="#d98c00", ls=":", lw=1.2, zorder=0.6)
+            low.text(day, 0.04, f" {name}", transform=low.get_xaxis_transform(), color="#d98c00", fontsize=8,
+                     va="bottom")
+    return fig

@@ -1,3 +1,305 @@
-"""Explorers of a chapter (filled in with the chapter)."""
+"""Explorers of chapter 11, beyond the paper: the ray count of a Monte Carlo view factor
+(:class:`RayTracingExplorer`), the insulation between a shell and the components inside
+(:class:`InsulationExplorer`), and the yearly extremes under the real Sun
+(:class:`RealSunExplorer`).
 
-__all__ = []
+>>> from cubesat_thermal.widgets import RayTracingExplorer
+>>> explorer = RayTracingExplorer(draw=False)
+>>> explorer.controls["seed"].value = -1
+>>> explorer.error
+'seed must be a non-negative integer, a numpy Generator or None, got -1'
+"""
+
+import datetime as _dt
+import html
+
+import ipywidgets as widgets
+import matplotlib.pyplot as plt
+import numpy as np
+
+from .. import constants as k
+from ..fluxes import face_normals_local, face_tilts
+from ..orbit import CircularOrbit, eclipse_half_arc, sun_direction_local
+from ..plots.beyond import draw_mc_convergence, draw_two_node_orbit, log_counts
+from ..plots.extremes import BAND_COLOR, BRANCH_COLORS
+from ..raytrace import MonteCarloEstimate, ray_scores, running_estimate
+from ..seasons import yearly_extremes
+from ..spacecraft import libertad2, operating_range
+from ..sun import solar_irradiance
+from ..thermal import orbit_heat_load, periodic_temperature
+from ..two_node import two_node_periodic, two_node_year
+from ..units import celsius
+from ..viewfactors import albedo_view_factor, earth_ir_view_factor
+from .base import Explorer, slider
+
+__all__ = ["RayTracingExplorer", "InsulationExplorer", "RealSunExplorer", "log_slider"]
+
+#: The paper's orbit and mission (Table 3 rounded; launch 2019-04-19 0 h UTC).
+PAPER_ORBIT = CircularOrbit(k.ORBIT_RADIUS, inclination=np.radians(98.0), raan=np.radians(184.0))
+PAPER_LAUNCH = _dt.datetime(2019, 4, 19)
+MISSION_DAYS = np.arange(0.0, 366.0)
+
+
+def log_slider(description, value, low_exponent, high_exponent, step, unit="", readout_format=".3g"):
+    """A FloatLogSlider (base 10, ``low_exponent`` … ``high_exponent``) in the style of
+    :func:`~cubesat_thermal.widgets.base.slider`, updating on release."""
+    label = f"{description} ({unit})" if unit else description
+    return widgets.FloatLogSlider(value=value, base=10, min=low_exponent, max=high_exponent, step=step,
+                                  description=label, continuous_update=False, readout_format=readout_format,
+                                  style={"description_width": "initial"}, layout=widgets.Layout(width="420px"))
+
+
+# ------------------------------------------------------------------ ray tracing
+
+class RayTracingExplorer(Explorer):
+    """Controls: the ray count N (log slider, 10² to 10⁶), the face, the quantity
+    (infrared F_iE or albedo F̃_iE at β = 0), the true anomaly ν (deg, albedo only) and
+    the seed. Readout: the estimate ± its standard error beside the library's quadrature,
+    the departure in standard errors. Figure: the run converging, on log-log axes
+    (error, standard error, 1/√N), and the running estimate with its ±2σ band.
+
+    ``state`` (SI): ``n_rays``, ``face``, ``quantity``, ``true_anomaly`` rad,
+    ``estimate``, ``standard_error``, ``exact``, ``hits`` (rays that hit the Earth),
+    ``counts`` and ``running_estimate``, ``running_error`` over the run. A negative
+    seed shows the library's message.
+    """
+
+    title = "Monte Carlo ray tracing: rays against the quadrature"
+
+    def __init__(self, n_rays=10_000, face="bottom", quantity="infrared", true_anomaly=60.0, seed=2018,
+                 radius=k.ORBIT_RADIUS, spacecraft=None, draw=True):
+        self.spacecraft = spacecraft or libertad2()
+        self.radius = float(radius)
+        self.normals = dict(zip(self.spacecraft.face_names, face_normals_local(self.spacecraft)))
+        self.tilts = dict(zip(self.spacecraft.face_names, face_tilts(self.spacecraft)))
+        controls = {
+            "n_rays": log_slider("rays N", n_rays, 2, 6, 0.25, readout_format=".3g"),
+            "face": widgets.Dropdown(options=list(self.spacecraft.face_names), value=face, description="face"),
+            "quantity": widgets.ToggleButtons(options=[("infrared F_iE", "infrared"), ("albedo F̃_iE", "albedo")],
+                                              value=quantity, description="view factor"),
+            "true_anomaly": slider("true anomaly ν (albedo, β = 0)", true_anomaly, 0.0, 360.0, 5.0, "deg", ".0f"),
+            "seed": widgets.IntText(value=seed, description="seed"),
+        }
+        super().__init__(controls, draw=draw)
+
+    def compute(self, n_rays, face, quantity, true_anomaly, seed):
+        n = int(round(n_rays))
+        normal = self.normals[face]
+        nu = float(np.radians(true_anomaly))
+        if quantity == "albedo":
+            sun = sun_direction_local(0.0, [nu])[0]
+            exact = float(albedo_view_factor(normal, sun, self.radius))
+        else:
+            sun = None
+            exact = float(earth_ir_view_factor(self.tilts[face], self.radius))
+        scores = ray_scores(normal, self.radius, n, seed=seed, sun=sun)
+        counts = np.unique(np.append(log_counts(n, per_decade=10, n_min=10), n)) if n >= 10 else np.arange(1, n + 1)
+        run = running_estimate(scores, counts)
+        return {
+            "n_rays": n, "face": face, "quantity": quantity, "true_anomaly": nu, "exact": exact,
+            "estimate": float(run.estimate[-1]), "standard_error": float(run.standard_error[-1]),
+            "hits": int(np.count_nonzero(scores)), "counts": counts, "running_estimate": run.estimate,
+            "running_error": run.standard_error,
+        }
+
+    def readout(self, state):
+        name = "F̃<sub>iE</sub>" if state["quantity"] == "albedo" else "F<sub>iE</sub>"
+        error = state["standard_error"]
+        z = (state["estimate"] - state["exact"]) / error if error > 0 else 0.0
+        return (f"{html.escape(state['face'])} face, N = {state['n_rays']:,} rays, {state['hits']:,} hit the Earth: "
+                f"{name} = <b>{state['estimate']:.5f} ± {error:.5f}</b> (Monte Carlo) against "
+                f"<b>{state['exact']:.5f}</b> (quadrature): off by {z:+.2f} standard errors.")
+
+    def draw(self, state):
+        fig, (left, right) = plt.subplots(1, 2, figsize=(9.5, 3.6), layout="constrained")
+        for ax in (left, right):
+            ax.grid(True, alpha=0.35)
+        counts = state["counts"]
+        run = MonteCarloEstimate(state["running_estimate"], state["running_error"], state["n_rays"])
+        if state["exact"] > 0 and state["counts"][-1] > 1:
+            draw_mc_convergence(left, counts, run, state["exact"], "error against N")
+        else:
+            left.text(0.5, 0.5, "this face sees no Earth:\nevery ray misses, the estimate is exactly 0",
+                      ha="center", va="center", transform=left.transAxes)
+        right.semilogx(counts, state["running_estimate"], color="#3a78c2", lw=1.4, label="running estimate")
+        band = 2 * np.nan_to_num(state["running_error"])
+        right.fill_between(counts, state["running_estimate"] - band, state["running_estimate"] + band,
+                           color="#3a78c2", alpha=0.2, lw=0, label="±2 standard errors")
+        right.axhline(state["exact"], color="k", lw=1.0, ls="--", label="quadrature")
+        right.set_xlabel("rays $N$")
+        right.set_ylabel("view factor (–)")
+        right.set_title("the estimate settles on the quadrature", fontsize=10)
+        right.legend(fontsize=7)
+        return fig
+
+
+# ------------------------------------------------------------------ two nodes
+
+class InsulationExplorer(Explorer):
+    """Controls: the conductance G between shell and components (W/K, log slider), the
+    radiative coupling A_r ε_r (m², log slider) and the components' heat capacity C_c
+    (J/K); the shell's C_s is fixed (default half the paper's 921.6 J/K). Readout: the
+    swing and extremes of both nodes over the orbit at ``beta``, and the components'
+    coldest and warmest day of the paper's mission year. Figure: both temperatures over
+    one orbit beside the single node, and the components' yearly extremes.
+
+    The heat loads (one orbit, and the β grid of the year) do not depend on the
+    insulation: they are computed once, and each change costs the collocation alone.
+    ``state`` (SI): ``orbit`` (a TwoNodeTemperature), ``year`` (TwoNodeYearlyExtremes),
+    ``component_swing`` K, ``component_t_min_year`` and ``component_t_max_year`` K.
+    A component heat capacity of 0 shows the library's message.
+    """
+
+    title = "Insulation: a shell and the components inside (two nodes)"
+
+    def __init__(self, conductance=0.02, radiative_coupling=0.003, component_heat_capacity=460.8,
+                 shell_heat_capacity=460.8, eps_u=k.BARE_EMISSIVITY, beta=0.0, draw=True):
+        self.spacecraft = libertad2(eps_u=eps_u)
+        self.beta = float(beta)
+        self.shell_heat_capacity = float(shell_heat_capacity)
+        self.load = orbit_heat_load(self.spacecraft, k.ORBIT_RADIUS, self.beta)
+        self.year = two_node_year(self.spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS)
+        self.single_year = yearly_extremes(self.spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS)
+        self.half_eclipse = np.degrees(eclipse_half_arc(k.ORBIT_RADIUS, self.beta))
+        controls = {
+            "conductance": log_slider("conductance G", conductance, -3, 2, 0.1, "W/K"),
+            "radiative_coupling": log_slider("radiative coupling A_r ε_r", radiative_coupling, -4, -1, 0.1, "m²"),
+            "component_heat_capacity": slider("components' heat capacity C_c", component_heat_capacity, 0.0,
+                                              2000.0, 10.0, "J/K", ".0f"),
+        }
+        super().__init__(controls, draw=draw)
+
+    def compute(self, conductance, radiative_coupling, component_heat_capacity):
+        args = (self.shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
+        orbit = two_node_periodic(self.spacecraft, k.ORBIT_RADIUS, self.beta, *args, heat_load=self.load)
+        year = self.year.extremes(*args)
+        single = periodic_temperature(self.spacecraft, k.ORBIT_RADIUS, self.beta,
+                                      self.shell_heat_capacity + component_heat_capacity)
+        return {
+            "orbit": orbit, "year": year, "single": single,
+            "component_swing": orbit.component_swing, "shell_swing": orbit.shell_swing,
+            "component_t_min_year": float(year.component_t_min.min()),
+            "component_t_max_year": float(year.component_t_max.max()),
+            "single_t_min_year": float(self.single_year.t_min.min()),
+            "single_t_max_year": float(self.single_year.t_max.max()),
+        }
+
+    def readout(self, state):
+        o = state["orbit"]
+        c = lambda t: f"{celsius(t):.1f} °C"
+        return (f"Orbit at β = {np.degrees(self.beta):.0f}°: shell {c(o.shell_t_min)} to {c(o.shell_t_max)} "
+                f"(swing {o.shell_swing:.1f} K), components <b>{c(o.component_t_min)} to {c(o.component_t_max)}</b> "
+                f"(swing {o.component_swing:.2f} K; single node {c(state['single'].t_min)} to "
+                f"{c(state['single'].t_max)}).<br>Mission year: components "
+                f"<b>{c(state['component_t_min_year'])} to {c(state['component_t_max_year'])}</b> "
+                f"(single node {c(state['single_t_min_year'])} to {c(state['single_t_max_year'])}; Table 1 asks for "
+                "0 °C to 60 °C).")
+
+    def draw(self, state):
+        fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.6), layout="constrained")
+        axes[1].sharey(axes[0])
+        for ax in axes:
+            ax.grid(True, alpha=0.35)
+        half = self.half_eclipse
+        draw_two_node_orbit(axes[:2], [("two nodes", state["orbit"])], state["single"],
+                            (180.0 - half, 180.0 + half) if half > 0 else None)
+        axes[0].set_title("shell", fontsize=10)
+        axes[1].set_title("components", fontsize=10)
+        year, single = state["year"], self.single_year
+        low, high = (celsius(t) for t in operating_range())
+        ax = axes[2]
+        ax.axhspan(low, high, color=BAND_COLOR, alpha=0.12, lw=0)
+        ax.plot(single.days, celsius(single.t_max), color="0.4", ls="--", lw=1.0, label="single node")
+        ax.plot(single.days, celsius(single.t_min), color="0.4", ls="--", lw=1.0)
+        ax.plot(year.days, celsius(year.component_t_max), color=BRANCH_COLORS["t_max"], lw=1.6,
+                label=r"components $T_{max}$")
+        ax.plot(year.days, celsius(year.component_t_min), color=BRANCH_COLORS["t_min"], lw=1.6,
+                label=r"components $T_{min}$")
+        ax.set_xlim(year.days[0], year.days[-1])
+        ax.set_xlabel("time since deployment (days)")
+        ax.set_ylabel("temperature (°C)")
+        ax.set_title("the mission year", fontsize=10)
+        ax.legend(fontsize=7)
+        return fig
+
+
+# ------------------------------------------------------------------ the real Sun
+
+class RealSunExplorer(Explorer):
+    """Controls: a checkbox for the Earth–Sun distance (I_s(t) = 1367 W/m² (1 au / r)²,
+    :func:`~cubesat_thermal.sun.solar_irradiance`) and the bare-surface emissivity ε_u.
+    Readout: the year's coldest and warmest T_min, T_max with and without. Figure:
+    Fig 17 for that ε_u with the constant I_s of the paper (grey) and, when checked,
+    under the real Sun (coloured).
+
+    The explorer sweeps β on a 1° grid (the book's figures use 0.5°; the extremes move
+    by less than 0.01 K) and keeps the constant-I_s year of each ε_u it has seen, so
+    the checkbox costs one sweep. ``state`` (SI): ``constant`` and ``real``
+    (YearlyExtremes, ``real`` None when unchecked), ``t_min``, ``t_max`` K of the
+    chosen model, ``t_min_day``, ``t_max_day``. ε_u = 0 shows the library's message.
+    """
+
+    title = "The real Sun: I_s follows the Earth–Sun distance"
+
+    BETA_STEP = np.radians(1.0)
+
+    def __init__(self, distance=True, eps_u=k.BARE_EMISSIVITY, draw=True):
+        self._constant = {}
+        controls = {
+            "distance": widgets.Checkbox(value=distance, description="Earth–Sun distance (I_s ∝ 1/r²)",
+                                         indent=False),
+            "eps_u": slider("bare-surface emissivity ε_u", eps_u, 0.0, 1.0, 0.01),
+        }
+        super().__init__(controls, draw=draw)
+
+    def _year(self, eps_u, distance):
+        spacecraft = libertad2(eps_u=eps_u)
+        if not distance:
+            key = float(eps_u)
+            if key not in self._constant:
+                self._constant[key] = yearly_extremes(spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS,
+                                                      beta_step=self.BETA_STEP)
+            return self._constant[key]
+        return yearly_extremes(spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS, beta_step=self.BETA_STEP,
+                               solar_constant=solar_irradiance)
+
+    def compute(self, distance, eps_u):
+        constant = self._year(eps_u, False)
+        real = self._year(eps_u, True) if distance else None
+        chosen = real if distance else constant
+        return {
+            "distance": bool(distance), "eps_u": float(eps_u), "constant": constant, "real": real,
+            "t_min": float(chosen.t_min.min()), "t_max": float(chosen.t_max.max()),
+            "t_min_day": float(chosen.days[np.argmin(chosen.t_min)]),
+            "t_max_day": float(chosen.days[np.argmax(chosen.t_max)]),
+            "constant_t_min": float(constant.t_min.min()), "constant_t_max": float(constant.t_max.max()),
+        }
+
+    def readout(self, state):
+        date = lambda day: f"{PAPER_LAUNCH + _dt.timedelta(days=day):%d %b %Y}"
+        model = "I<sub>s</sub>(t), the real Sun" if state["distance"] else "I<sub>s</sub> = 1367 W/m², the paper"
+        return (f"ε<sub>u</sub> = {state['eps_u']:.2f}, {model}: coldest T<sub>min</sub> "
+                f"<b>{celsius(state['t_min']):.2f} °C</b> (day {state['t_min_day']:.0f}, {date(state['t_min_day'])}), "
+                f"warmest T<sub>max</sub> <b>{celsius(state['t_max']):.2f} °C</b> (day {state['t_max_day']:.0f}, "
+                f"{date(state['t_max_day'])}); with I<sub>s</sub> fixed: {celsius(state['constant_t_min']):.2f} °C "
+                f"and {celsius(state['constant_t_max']):.2f} °C.")
+
+    def draw(self, state):
+        fig, ax = plt.subplots(figsize=(8.0, 3.8), layout="constrained")
+        ax.grid(True, alpha=0.35)
+        low, high = (celsius(t) for t in operating_range())
+        ax.axhspan(low, high, color=BAND_COLOR, alpha=0.12, lw=0)
+        constant = state["constant"]
+        ax.plot(constant.days, celsius(constant.t_max), color="0.5", lw=1.2, ls="--",
+                label=r"$I_s$ = 1367 W/m² (the paper)")
+        ax.plot(constant.days, celsius(constant.t_min), color="0.5", lw=1.2, ls="--")
+        if state["real"] is not None:
+            real = state["real"]
+            ax.plot(real.days, celsius(real.t_max), color=BRANCH_COLORS["t_max"], lw=1.6, label=r"$T_{max}$, $I_s(t)$")
+            ax.plot(real.days, celsius(real.t_min), color=BRANCH_COLORS["t_min"], lw=1.6, label=r"$T_{min}$, $I_s(t)$")
+        ax.set_xlim(constant.days[0], constant.days[-1])
+        ax.set_xlabel("time since deployment $t$ (days)")
+        ax.set_ylabel("temperature (°C)")
+        ax.set_title(rf"Fig 17, $\varepsilon_u$ = {state['eps_u']:.2f}", fontsize=10)
+        ax.legend(fontsize=8, loc="center right")
+        return fig

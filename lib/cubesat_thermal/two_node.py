@@ -1,0 +1,529 @@
+"""Two nodes: an outer shell and the components inside it, coupled through insulation.
+The model the paper's closing sections call for to judge a multilayer insulation
+blanket (MLI), beyond its single node (Karam 1998; Gilmore 2002).
+
+>>> import cubesat_thermal as ct
+>>> from cubesat_thermal.two_node import two_node_periodic
+>>> mli = two_node_periodic(ct.libertad2(), 7110e3, 0.0, shell_heat_capacity=460.8,
+...                         component_heat_capacity=460.8, conductance=0.02, radiative_coupling=0.003)
+>>> round(mli.shell_t_max - mli.shell_t_min, 1), round(mli.component_t_max - mli.component_t_min, 2)
+(65.0, 4.27)
+
+The model. Node s, the *shell*, is every external surface: it absorbs all of Q_tot(t)
+(Eq 3, the loads of the single node, unchanged), radiates σ A_eff T_s⁴ to space (Eq 2)
+and has heat capacity C_s. Node c, the *components* (electronics, battery, camera),
+sees only the shell, through a conductance G (W/K: standoffs, brackets, harness) and an
+internal radiative exchange σ A_r ε_r (T_s⁴ − T_c⁴), with heat capacity C_c:
+
+    C_s dT_s/dt = Q_tot(t) − σ A_eff T_s⁴ − G (T_s − T_c) − σ A_r ε_r (T_s⁴ − T_c⁴)
+    C_c dT_c/dt =                          G (T_s − T_c) + σ A_r ε_r (T_s⁴ − T_c⁴)
+
+``radiative_coupling`` is the product A_r ε_r, m²: A_r the area the two exchange
+through (the inner walls, about 0.14 m² for a 3U box) and ε_r an effective emittance
+(for two large grey parallel surfaces 1/(1/ε₁ + 1/ε₂ − 1); for a blanket between them,
+its effective emittance ε*, of order 0.01 to 0.05 for the small, seamed blankets a
+CubeSat can carry). A blanket means a small G and a small A_r ε_r; bolting the boards
+to the walls means a large G.
+
+Three facts follow from the equations, without solving them:
+
+* adding them, C_s dT_s/dt + C_c dT_c/dt = Q_tot − σ A_eff T_s⁴; over a period of the
+  periodic state the left side integrates to zero, so the shell's mean of T_s⁴ is
+  Q0 /(σ A_eff): the shell's T0 is the single node's T0 (Eq 28), whatever the coupling;
+* over a period the components' equation integrates to zero, so the mean of
+  G (T_s − T_c) + σ A_r ε_r (T_s⁴ − T_c⁴) is zero: with conduction alone, T̄_c = T̄_s;
+* as G → ∞ the two temperatures merge and obey Eq 1 with C = C_s + C_c.
+
+The solve. The periodic state is found directly, as
+:func:`~cubesat_thermal.thermal.periodic_temperature` finds the single node's: periodic
+collocation on the same steps, which never straddle a breakpoint of Q_tot, with the
+same loads (:func:`~cubesat_thermal.thermal.orbit_heat_load`), solved by Newton's
+method from T_s ≡ T_c ≡ T0. One thing changes, the collocation rule. A strong
+coupling makes the system stiff: the shell and the components pull together on the
+time scale C_s C_c / (G (C_s + C_c)), a fraction of a second for G = 1000 W/K, against
+steps of 46 s. The single node's Hermite–Simpson rule (Lobatto IIIA) is A-stable but
+not L-stable: its amplification of such a mode tends to +1, so after each jump of
+Q_tot the shell–component difference decays over many steps instead of at once, and
+the slopes of the interpolating cubics ring (0.08 K between nodes at G = 1000 W/K).
+Here each step is a three-stage Radau IIA collocation instead (order 5, L-stable and
+stiffly accurate: a stiff mode is damped within the step), the same family of direct
+periodic methods. Each Newton correction reduces, step by step, to a periodic affine
+recurrence δ_{k+1} = A_k δ_k + b_k, δ_N = δ_0, in 2-vectors, solved with a prefix scan
+of the affine maps (log₂ N rounds of batched 2 × 2 products, no Python loop over
+steps), and everything is vectorised over β. The steps are refined only for the
+shell's own radiative time constant, as the single node's are.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import constants as k
+from ._validation import angles_1d, in_range, scalar
+from .fluxes import check_solar_constant
+from .orbit import CircularOrbit, check_beta, check_radius
+from .spacecraft import Spacecraft, check_spacecraft
+from .thermal import ALBEDO_SAMPLES, PERIODIC_STEPS, OrbitHeatLoad, _step_grid, orbit_heat_load
+
+__all__ = ["TwoNodeTemperature", "TwoNodeExtremes", "TwoNodeYear", "TwoNodeYearlyExtremes", "two_node_periodic",
+           "two_node_extremes_vs_beta", "two_node_year", "two_node_yearly_extremes", "shell_area"]
+
+_TWO_PI = 2.0 * np.pi
+
+
+def shell_area(spacecraft):
+    """Total area of the faces, m² (0.14 m² for Libertad 2): the inner wall area A_r a
+    blanket lining them would cover."""
+    return float(np.sum(spacecraft.areas))
+
+
+# ------------------------------------------------------------------------ checks
+
+def _check_parameters(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling):
+    c_s = scalar("shell_heat_capacity", shell_heat_capacity, 0.0, np.inf, low_open=True, high_open=True, unit="J/K")
+    c_c = scalar("component_heat_capacity", component_heat_capacity, 0.0, np.inf, low_open=True, high_open=True,
+                 unit="J/K")
+    g = scalar("conductance", conductance, 0.0, np.inf, high_open=True, unit="W/K")
+    r = scalar("radiative_coupling", radiative_coupling, 0.0, np.inf, high_open=True, unit="m² (A_r ε_r)")
+    if g == 0.0 and r == 0.0:
+        raise ValueError("conductance and radiative_coupling cannot both be zero: the components would be cut off "
+                         "from the shell, and their temperature would be any constant")
+    return c_s, c_c, g, r
+
+
+def _check_loads(loads, spacecraft, radius, betas, name):
+    loads = tuple(loads)
+    if len(loads) != len(betas) or not all(isinstance(load, OrbitHeatLoad) for load in loads):
+        raise ValueError(f"{name} must hold one OrbitHeatLoad (thermal.orbit_heat_load) per beta, {len(betas)} in all")
+    for load, beta in zip(loads, betas):
+        if (not np.isclose(load.radius, radius, rtol=1e-12) or not np.isclose(load.beta, beta, rtol=0, atol=1e-12)
+                or not np.isclose(load.effective_area, spacecraft.a_eff, rtol=1e-12)):
+            raise ValueError(f"{name} must be the loads of this spacecraft at this radius and beta "
+                             f"(got radius {load.radius:g} m, beta {load.beta:g} rad)")
+    return loads
+
+
+# ------------------------------------------------------------------ the collocation
+
+_ROOT6 = np.sqrt(6.0)
+#: Radau IIA, three stages (order 5, stage order 3, L-stable, stiffly accurate): nodes
+#: c_j in the step, the coefficients a_ij, and the weights b_j = a_3j (the last stage is
+#: the end of the step).
+RADAU_NODES = np.array([(4.0 - _ROOT6) / 10.0, (4.0 + _ROOT6) / 10.0, 1.0])
+RADAU_MATRIX = np.array([
+    [(88.0 - 7.0 * _ROOT6) / 360.0, (296.0 - 169.0 * _ROOT6) / 1800.0, (-2.0 + 3.0 * _ROOT6) / 225.0],
+    [(296.0 + 169.0 * _ROOT6) / 1800.0, (88.0 + 7.0 * _ROOT6) / 360.0, (-2.0 - 3.0 * _ROOT6) / 225.0],
+    [(16.0 - _ROOT6) / 36.0, (16.0 + _ROOT6) / 36.0, 1.0 / 9.0],
+])
+RADAU_WEIGHTS = RADAU_MATRIX[2]
+
+# The collocation cubic of a step through s = 0, c1, c2, 1: u(s) = Σ_m coefficient_m s^m
+# with (coefficient_0 … coefficient_3) = _CUBIC @ (T_k, Y1, Y2, Y3).
+_CUBIC = np.linalg.inv(np.vander(np.concatenate([[0.0], RADAU_NODES]), 4, increasing=True))
+
+
+def _stage_arrays(loads, steps):
+    """Q_tot at the three Radau nodes of every step (the last, the step's end, is
+    one-sided: each step uses its own piece's solar coefficients), for each load; the
+    step starts and widths (rad)."""
+    start, width, q = [], [], []
+    for load in loads:
+        s, w, piece = _step_grid(load.breakpoints, steps)
+        nu = s[:, None] + w[:, None] * RADAU_NODES                      # (n, 3)
+        q.append(load(nu, piece[:, None]))
+        start.append(s)
+        width.append(w)
+    return np.array(start), np.array(width), np.array(q)
+
+
+def _rates(ts, tc, q, c_s, c_c, g, sr, sa):
+    """f = dT/dt (K/s) of both nodes, stacked on a last axis of 2; ``sr`` σ A_r ε_r,
+    ``sa`` σ A_eff (W/K⁴)."""
+    ts4, tc4 = ts**4, tc**4
+    link = g * (ts - tc) + sr * (ts4 - tc4)
+    return np.stack([(q - sa * ts4 - link) / c_s, link / c_c], axis=-1)
+
+
+def _jacobian(ts, tc, c_s, c_c, g, sr, sa):
+    """∂f/∂T, shape (..., 2, 2): rows (shell, components), columns (T_s, T_c)."""
+    ds = g + 4.0 * sr * ts**3
+    dc = g + 4.0 * sr * tc**3
+    jac = np.empty(ts.shape + (2, 2))
+    jac[..., 0, 0] = -(4.0 * sa * ts**3 + ds) / c_s
+    jac[..., 0, 1] = dc / c_s
+    jac[..., 1, 0] = ds / c_c
+    jac[..., 1, 1] = -dc / c_c
+    return jac
+
+
+def _periodic_affine(a, b):
+    """Solve x_{k+1} = a_k x_k + b_k (k = 0 … N−1) with x_N = x_0, for 2-vectors:
+    ``a`` (..., N, 2, 2), ``b`` (..., N, 2). The inclusive prefix composition of the
+    affine maps (Hillis–Steele doubling: log₂ N rounds of batched products) gives
+    x_{k+1} = Φ_k x_0 + y_k; periodicity fixes x_0 = (I − Φ_{N−1})⁻¹ y_{N−1}."""
+    n = a.shape[-3]
+    pa, pb = a.copy(), b.copy()
+    d = 1
+    while d < n:
+        na, nb = pa.copy(), pb.copy()
+        na[..., d:, :, :] = pa[..., d:, :, :] @ pa[..., :-d, :, :]
+        nb[..., d:, :] = np.einsum("...ij,...j->...i", pa[..., d:, :, :], pb[..., :-d, :]) + pb[..., d:, :]
+        pa, pb = na, nb
+        d *= 2
+    x0 = np.linalg.solve(np.eye(2) - pa[..., -1, :, :], pb[..., -1, :, None])[..., 0]
+    x = np.empty_like(b)
+    x[..., 0, :] = x0
+    x[..., 1:, :] = np.einsum("...kij,...j->...ki", pa[..., :-1, :, :], x0) + pb[..., :-1, :]
+    return x
+
+
+def _collocation(h, q, c_s, c_c, g, sr, sa, guess, tolerance=1e-7, max_iterations=40):
+    """Periodic Radau IIA collocation of the two-node equations by Newton's method.
+
+    ``h`` (..., N) step lengths, s; ``q`` (..., N, 3) loads at the three nodes of each
+    step, W; ``guess`` (...) K, both nodes. Unknowns: the step-start temperatures x_k
+    and the stage temperatures Y_kj (j = 1, 2, 3; Y_k3 = x_{k+1}) of both nodes, with
+        Y_kj = x_k + h Σ_i a_ji f(Y_ki, Q_ki).
+    Linearised, each step's six stage equations give δY_k = P_k δx_k + p_k (a batched
+    6 × 6 solve), so δx_{k+1} = P_k3 δx_k + p_k3: a periodic affine recurrence in
+    2-vectors (:func:`_periodic_affine`). Returns x (..., N, 2) and the stages
+    (..., N, 3, 2), K.
+    """
+    shape = h.shape
+    x = np.broadcast_to(guess[..., None, None], shape + (2,)).copy()
+    stages = np.broadcast_to(x[..., None, :], shape + (3, 2)).copy()
+    hh = h[..., None, None]
+    eye6 = np.eye(6)
+    lift = np.tile(np.eye(2), (3, 1))                                     # (6, 2): [I; I; I]
+    previous = np.inf
+    for _ in range(max_iterations):
+        f = _rates(stages[..., 0], stages[..., 1], q, c_s, c_c, g, sr, sa)     # (..., N, 3, 2)
+        residual = stages - x[..., None, :] - hh * np.einsum("ji,...ic->...jc", RADAU_MATRIX, f)
+        jac = _jacobian(stages[..., 0], stages[..., 1], c_s, c_c, g, sr, sa)   # (..., N, 3, 2, 2)
+        # M = I − h (a_ji J_i) as a 6 × 6 block matrix, rows (j, node), columns (i, node).
+        blocks = RADAU_MATRIX[:, :, None, None] * jac[..., None, :, :, :]     # (..., N, 3, 3, 2, 2)
+        m = eye6 - h[..., None, None] * np.swapaxes(blocks, -3, -2).reshape(shape + (6, 6))
+        rhs = np.concatenate([np.broadcast_to(lift, shape + (6, 2)), -residual.reshape(shape + (6, 1))], axis=-1)
+        solved = np.linalg.solve(m, rhs)                                    # (..., N, 6, 3)
+        gain, offset = solved[..., :2], solved[..., 2]
+        dx = _periodic_affine(gain[..., 4:, :], offset[..., 4:])
+        d_stages = (np.einsum("...ij,...j->...i", gain, dx) + offset).reshape(shape + (3, 2))
+        stages += d_stages
+        x += dx
+        size = max(np.abs(dx).max(), np.abs(d_stages).max())
+        # Stage 3 is x_{k+1}; keep them one (they agree to rounding after the update).
+        stages[..., 2, :] = _roll(x)
+        if size < tolerance or (previous < np.inf and size < 1e-2 and size**3 < tolerance * previous**2):
+            break
+        previous = size
+    else:   # pragma: no cover - Newton converges in a handful of iterations on this problem
+        raise RuntimeError(f"the two-node Newton iteration did not converge (last correction {size:.3g} K)")
+    return x, stages
+
+
+def _roll(x):
+    """x_{k+1} along the step axis (−2), periodically."""
+    return np.concatenate([x[..., 1:, :], x[..., :1, :]], axis=-2)
+
+
+def _cubic_coefficients(x, stages):
+    """Coefficients (..., N, 4, 2) of each step's collocation cubic in s ∈ [0, 1]."""
+    points = np.concatenate([x[..., None, :], stages], axis=-2)            # (..., N, 4, 2)
+    return np.einsum("mj,...jc->...mc", _CUBIC, points)
+
+
+def _cubic_extremes(coefficients):
+    """min and max over the period of the piecewise collocation cubics, (..., 2) each:
+    the step ends and the interior roots of each cubic's quadratic derivative."""
+    c0, c1, c2, c3 = (coefficients[..., m, :] for m in range(4))
+    root = np.sqrt(np.clip(c2 * c2 - 3.0 * c1 * c3, 0.0, None))
+    qq = -(c2 + np.where(c2 >= 0.0, root, -root))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        roots = np.stack([qq / (3.0 * c3), c1 / qq], axis=-1)                # roots of c1 + 2 c2 s + 3 c3 s²
+    roots = np.where(np.isfinite(roots) & (roots > 0.0) & (roots < 1.0), roots, 0.0)
+    inner = (c0[..., None] + roots * (c1[..., None] + roots * (c2[..., None] + roots * c3[..., None])))
+    values = np.concatenate([c0[..., None], inner], axis=-1)                # (..., N, 2 nodes, 3)
+    values = np.moveaxis(values, -2, -1).reshape(values.shape[:-3] + (-1, 2))
+    return values.min(axis=-2), values.max(axis=-2)
+
+
+def _solve(loads, effective_area, parameters, steps):
+    """Collocate every load (one per β) at once. Returns the step starts and lengths
+    (B, n) rad and s, the step-start temperatures (B, n, 2), the stages (B, n, 3, 2),
+    Q0 (B,) and T0 (B,)."""
+    c_s, c_c, g, r = parameters
+    sa = k.STEFAN_BOLTZMANN * effective_area
+    sr = k.STEFAN_BOLTZMANN * r
+    q0 = np.array([load.mean for load in loads])
+    t0 = (q0 / sa) ** 0.25
+    omega = np.sqrt(k.EARTH_MU / loads[0].radius**3)
+    period = _TWO_PI / omega
+    # At least 8 steps per radiative time constant of the shell alone, C_s/(4σ(A_eff + A_r ε_r)T0³).
+    tau = c_s / (4.0 * (sa + sr) * np.min(t0) ** 3)
+    steps = max(steps, int(np.ceil(8.0 * period / tau)))
+    start, width, q = _stage_arrays(loads, steps)
+    h = width / omega
+    x, stages = _collocation(h, q, c_s, c_c, g, sr, sa, t0)
+    return start, width, h, x, stages, q0, t0
+
+
+def _radau_mean(h, values, period):
+    """Period mean of a quantity given at the Radau nodes (..., N, 3): Σ h Σ_j b_j v_j / P
+    (exact for the collocation cubic)."""
+    return np.sum(h * (values @ RADAU_WEIGHTS), axis=-1) / period
+
+
+# ------------------------------------------------------------------ one orbit
+
+@dataclass(frozen=True)
+class TwoNodeTemperature:
+    """The periodic state of the two-node model over one orbit.
+
+    ``true_anomaly`` (rad) and ``time`` (s) run from 0 to 2π and P inclusive on steps
+    that never straddle a breakpoint; ``shell_temperature`` and
+    ``component_temperature`` K at those times (the last repeats the first). Extremes
+    ``shell_t_min`` … ``component_t_max`` K (between nodes too, from the collocation
+    cubics); time averages ``shell_mean`` and ``component_mean`` K; ``t0`` K, the single
+    node's mean temperature (Eq 28), which is also the shell's (mean of T_s⁴)^(1/4);
+    ``q0`` W (Eq 29); ``mean_emitted`` W, the period mean of σ A_eff T_s⁴ (equal to
+    ``q0`` in the periodic state). The parameters are kept: ``shell_heat_capacity``,
+    ``component_heat_capacity`` J/K, ``conductance`` W/K, ``radiative_coupling`` m².
+    """
+
+    beta: float
+    period: float
+    true_anomaly: np.ndarray
+    time: np.ndarray
+    shell_temperature: np.ndarray
+    component_temperature: np.ndarray
+    shell_t_min: float
+    shell_t_max: float
+    component_t_min: float
+    component_t_max: float
+    shell_mean: float
+    component_mean: float
+    t0: float
+    q0: float
+    mean_emitted: float
+    shell_heat_capacity: float
+    component_heat_capacity: float
+    conductance: float
+    radiative_coupling: float
+    coefficients: np.ndarray = field(repr=False)   # (n, 4, 2): each step's collocation cubic, K
+
+    @property
+    def shell_swing(self):
+        """T_max − T_min of the shell, K."""
+        return self.shell_t_max - self.shell_t_min
+
+    @property
+    def component_swing(self):
+        """T_max − T_min of the components, K."""
+        return self.component_t_max - self.component_t_min
+
+    def temperature_at(self, time):
+        """(T_s, T_c) at times t (s, taken modulo the period), K, by the collocation
+        cubics: an array of shape ``np.shape(time) + (2,)``."""
+        t = np.mod(np.asarray(time, dtype=float), self.period)
+        step = np.clip(np.searchsorted(self.time, t, side="right") - 1, 0, len(self.time) - 2)
+        h = self.time[step + 1] - self.time[step]
+        s = (t - self.time[step]) / h
+        c = self.coefficients[step]                                          # (..., 4, 2)
+        s = s[..., None]
+        return c[..., 0, :] + s * (c[..., 1, :] + s * (c[..., 2, :] + s * c[..., 3, :]))
+
+
+def _check_common(spacecraft, radius, parameters, solar_constant, steps):
+    check_spacecraft(spacecraft)
+    radius = check_radius(radius)
+    parameters = _check_parameters(*parameters)
+    solar_constant = check_solar_constant(solar_constant)
+    steps = int(scalar("steps", steps, 8, np.inf))
+    return radius, parameters, solar_constant, steps
+
+
+def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_heat_capacity, conductance,
+                      radiative_coupling, *, steps=PERIODIC_STEPS, solar_constant=k.SOLAR_CONSTANT, heat_load=None):
+    """The periodic temperatures of the shell and of the components over one orbit.
+
+    ``spacecraft`` a :class:`~cubesat_thermal.spacecraft.Spacecraft` (its faces make the
+    shell); ``radius`` the orbit radius, m; ``beta`` rad in [−π/2, π/2];
+    ``shell_heat_capacity`` C_s and ``component_heat_capacity`` C_c, J/K (> 0);
+    ``conductance`` G, W/K (≥ 0); ``radiative_coupling`` A_r ε_r, m² (≥ 0; not both
+    zero with G); ``steps`` collocation steps per orbit (more if the shell's own time
+    constant needs them); ``solar_constant`` I_s, W/m². ``heat_load`` may pass the
+    :func:`~cubesat_thermal.thermal.orbit_heat_load` of this spacecraft, radius and β
+    (and I_s) to reuse (the explorer does; it is checked against them). Returns a
+    :class:`TwoNodeTemperature` (K, s, W). With G → ∞ both temperatures tend to
+    :func:`~cubesat_thermal.thermal.periodic_temperature` with C = C_s + C_c.
+    """
+    radius, parameters, solar_constant, steps = _check_common(
+        spacecraft, radius, (shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling),
+        solar_constant, steps)
+    beta = check_beta(beta)
+    if beta.ndim:
+        raise ValueError(f"beta must be a single number, rad in [-pi/2, pi/2], got an array of shape {beta.shape}")
+    beta = float(beta)
+    if heat_load is None:
+        heat_load = orbit_heat_load(spacecraft, radius, beta, ALBEDO_SAMPLES, solar_constant=solar_constant)
+    (heat_load,) = _check_loads([heat_load], spacecraft, radius, [beta], "heat_load")
+    start, width, h, x, stages, q0, t0 = _solve([heat_load], spacecraft.a_eff, parameters, steps)
+    start, h, x, stages = start[0], h[0], x[0], stages[0]
+    omega = np.sqrt(k.EARTH_MU / radius**3)
+    period = _TWO_PI / omega
+    coefficients = _cubic_coefficients(x, stages)
+    lows, highs = _cubic_extremes(coefficients)
+    means = _radau_mean(h, np.moveaxis(stages, -1, 0), period)
+    emitted = k.STEFAN_BOLTZMANN * spacecraft.a_eff * _radau_mean(h, stages[..., 0] ** 4, period)
+    nu = np.append(start, _TWO_PI)
+    return TwoNodeTemperature(
+        beta=beta, period=period, true_anomaly=nu, time=nu / omega,
+        shell_temperature=np.append(x[:, 0], x[0, 0]), component_temperature=np.append(x[:, 1], x[0, 1]),
+        shell_t_min=float(lows[0]), shell_t_max=float(highs[0]),
+        component_t_min=float(lows[1]), component_t_max=float(highs[1]),
+        shell_mean=float(means[0]), component_mean=float(means[1]), t0=float(t0[0]), q0=float(q0[0]),
+        mean_emitted=float(emitted), shell_heat_capacity=parameters[0], component_heat_capacity=parameters[1],
+        conductance=parameters[2], radiative_coupling=parameters[3], coefficients=coefficients)
+
+
+# ------------------------------------------------------------- against β, and a year
+
+@dataclass(frozen=True)
+class TwoNodeExtremes:
+    """The extremes of both nodes against ``beta`` (rad), K, each of shape (n_β,):
+    ``shell_t_min``, ``shell_t_max``, ``component_t_min``, ``component_t_max``; and the
+    components' time average ``component_mean``."""
+
+    beta: np.ndarray
+    shell_t_min: np.ndarray
+    shell_t_max: np.ndarray
+    component_t_min: np.ndarray
+    component_t_max: np.ndarray
+    component_mean: np.ndarray
+
+
+def _sweep(loads, betas, effective_area, parameters, steps):
+    _, _, h, x, stages, _, _ = _solve(loads, effective_area, parameters, steps)
+    period = _TWO_PI / np.sqrt(k.EARTH_MU / loads[0].radius**3)
+    lows, highs = _cubic_extremes(_cubic_coefficients(x, stages))            # (B, 2)
+    lows, highs = lows.T, highs.T
+    mean = _radau_mean(h, stages[..., 1], period)
+    return TwoNodeExtremes(beta=np.array(betas, dtype=float), shell_t_min=lows[0], shell_t_max=highs[0],
+                           component_t_min=lows[1], component_t_max=highs[1], component_mean=mean)
+
+
+def two_node_extremes_vs_beta(spacecraft, radius, betas, shell_heat_capacity, component_heat_capacity, conductance,
+                              radiative_coupling, *, steps=PERIODIC_STEPS, solar_constant=k.SOLAR_CONSTANT,
+                              heat_loads=None):
+    """T_min(β) and T_max(β) of the shell and of the components (the two-node Fig 16),
+    K, all β solved at once by the collocation of :func:`two_node_periodic`.
+
+    Arguments as for :func:`two_node_periodic`, with ``betas`` rad (a number or 1-D
+    array) and ``heat_loads`` optionally one
+    :func:`~cubesat_thermal.thermal.orbit_heat_load` per β. Returns
+    :class:`TwoNodeExtremes`.
+    """
+    radius, parameters, solar_constant, steps = _check_common(
+        spacecraft, radius, (shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling),
+        solar_constant, steps)
+    betas = angles_1d("betas", betas)
+    check_beta(betas)
+    if heat_loads is None:
+        heat_loads = [orbit_heat_load(spacecraft, radius, float(b), ALBEDO_SAMPLES, solar_constant=solar_constant)
+                      for b in betas]
+    loads = _check_loads(heat_loads, spacecraft, radius, betas, "heat_loads")
+    return _sweep(loads, betas, spacecraft.a_eff, parameters, steps)
+
+
+@dataclass(frozen=True)
+class TwoNodeYearlyExtremes:
+    """The two-node extremes over a mission, K, at ``days`` after launch (n_days,), with
+    the β(t) (rad) they follow and the β ``sweep`` (a :class:`TwoNodeExtremes`) they were
+    read from: ``component_t_min``, ``component_t_max`` (what the electronics feel),
+    ``shell_t_min``, ``shell_t_max``."""
+
+    days: np.ndarray
+    beta: np.ndarray
+    component_t_min: np.ndarray
+    component_t_max: np.ndarray
+    shell_t_min: np.ndarray
+    shell_t_max: np.ndarray
+    sweep: TwoNodeExtremes
+
+
+@dataclass(frozen=True)
+class TwoNodeYear:
+    """A mission prepared for the two-node yearly extremes: β(t) on ``days``, the β grid
+    points that bracket the visited |β| (``grid``, rad) and the heat load at each
+    (``loads``, OrbitHeatLoads of ``spacecraft``). The loads depend on the surface
+    optics and the orbit but not on the insulation, so :meth:`extremes` can be called
+    for many couplings at the cost of the collocation alone."""
+
+    spacecraft: Spacecraft
+    radius: float
+    days: np.ndarray
+    beta: np.ndarray
+    grid: np.ndarray
+    loads: tuple
+
+    def extremes(self, shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling, *,
+                 steps=PERIODIC_STEPS):
+        """The :class:`TwoNodeYearlyExtremes` for these capacities and couplings: the sweep
+        over ``grid`` read at |β(t)| by linear interpolation."""
+        parameters = _check_parameters(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
+        steps = int(scalar("steps", steps, 8, np.inf))
+        sweep = _sweep(self.loads, self.grid, self.spacecraft.a_eff, parameters, steps)
+        at = np.abs(self.beta)
+        read = lambda values: np.interp(at, self.grid, values)
+        return TwoNodeYearlyExtremes(
+            days=self.days, beta=self.beta, component_t_min=read(sweep.component_t_min),
+            component_t_max=read(sweep.component_t_max), shell_t_min=read(sweep.shell_t_min),
+            shell_t_max=read(sweep.shell_t_max), sweep=sweep)
+
+
+def two_node_year(spacecraft, orbit, launch, days, *, beta_step=np.radians(0.5), solar_constant=k.SOLAR_CONSTANT):
+    """Prepare the two-node yearly extremes of ``spacecraft`` on ``orbit`` (a
+    CircularOrbit whose raan is Ω₀ at ``launch``, a UTC datetime) at ``days`` since
+    launch: β(t) by :func:`~cubesat_thermal.seasons.beta_angle`, the grid of
+    :func:`~cubesat_thermal.seasons.beta_grid` (every ``beta_step`` rad, ξ included)
+    cut to the points that bracket the |β(t)| visited, and the heat load at each, for
+    the solar irradiance ``solar_constant`` (W/m², a number). Returns a
+    :class:`TwoNodeYear`; call its ``extremes(...)``.
+
+    As for the single node (:func:`~cubesat_thermal.seasons.yearly_extremes`), the
+    orbit is taken to be in its periodic state for each day's β, and the box's left and
+    right faces must share their optics for |β| to be enough."""
+    from .seasons import beta_angle, beta_grid
+
+    check_spacecraft(spacecraft)
+    if not isinstance(orbit, CircularOrbit):
+        raise ValueError(f"orbit must be a CircularOrbit, got {orbit!r}")
+    if (not np.isclose(spacecraft.face("left").absorptivity, spacecraft.face("right").absorptivity)
+            or not np.isclose(spacecraft.face("left").emissivity, spacecraft.face("right").emissivity)):
+        raise ValueError("the yearly extremes are read at |beta|, so the left and right faces must have the same "
+                         "optics")
+    solar_constant = check_solar_constant(solar_constant)
+    days = np.atleast_1d(in_range("days", days, 0.0, np.inf, unit="days after launch"))
+    if days.ndim != 1:
+        raise ValueError(f"days must be a number or a 1-D array, got shape {days.shape}")
+    beta = beta_angle(days, orbit, launch)
+    grid = beta_grid(orbit.radius, beta_step)
+    at = np.abs(beta)
+    low = max(np.searchsorted(grid, at.min(), side="right") - 1, 0)
+    high = min(np.searchsorted(grid, at.max(), side="left") + 1, len(grid))
+    grid = grid[low:high]
+    loads = tuple(orbit_heat_load(spacecraft, orbit.radius, float(b), ALBEDO_SAMPLES, solar_constant=solar_constant)
+                  for b in grid)
+    return TwoNodeYear(spacecraft=spacecraft, radius=orbit.radius, days=days, beta=beta, grid=grid, loads=loads)
+
+
+def two_node_yearly_extremes(spacecraft, orbit, launch, days, shell_heat_capacity, component_heat_capacity,
+                             conductance, radiative_coupling, *, beta_step=np.radians(0.5),
+                             solar_constant=k.SOLAR_CONSTANT, steps=PERIODIC_STEPS):
+    """The yearly extremes of the components (and of the shell) in the two-node model,
+    K: a β sweep read at |β(t)|, as :func:`~cubesat_thermal.seasons.yearly_extremes`
+    does for the single node. Equivalent to ``two_node_year(...).extremes(...)``;
+    returns :class:`TwoNodeYearlyExtremes`."""
+    _check_parameters(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
+    year = two_node_year(spacecraft, orbit, launch, days, beta_step=beta_step, solar_constant=solar_constant)
+    return year.extremes(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling, steps=steps)
