@@ -329,8 +329,8 @@ def test_bad_end_time_is_rejected(bad):
 def test_error_messages_name_value_and_range():
     with pytest.raises(ValueError) as info:
         periodic_temperature(ct.libertad2(), R, 0.0, heat_capacity=-1.0)
-    assert "heat_capacity" in str(info.value) and "-1.0" in str(info.value) and "(0, inf]" in str(info.value)
-    with pytest.raises(ValueError, match=r"t_initial must lie in \(0, inf\] K, got -3.0"):
+    assert "heat_capacity" in str(info.value) and "-1.0" in str(info.value) and "(0, inf)" in str(info.value)
+    with pytest.raises(ValueError, match=r"t_initial must lie in \(0, inf\) K, got -3.0"):
         transient_temperature(ct.libertad2(), R, 0.0, 100.0, -3.0)
 
 

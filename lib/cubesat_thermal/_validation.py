@@ -28,8 +28,8 @@ def in_range(name, value, low, high, *, low_open=False, high_open=False, unit=""
     too_low = arr <= low if low_open else arr < low
     too_high = arr >= high if high_open else arr > high
     if np.any(too_low) or np.any(too_high):
-        left = "(" if low_open else "["
-        right = ")" if high_open else "]"
+        left = "(" if low_open or low == -math.inf else "["       # an infinite end is never reached
+        right = ")" if high_open or high == math.inf else "]"
         lo = "-inf" if low == -math.inf else f"{low:g}"
         hi = "inf" if high == math.inf else f"{high:g}"
         suffix = f" {unit}" if unit else ""

@@ -19,6 +19,7 @@ import numpy as np
 
 from . import constants as k
 from ._validation import angles_1d, in_range, scalar
+from .sun import MEAN_LONGITUDE_RATE
 
 #: Body axes (e1, e2, e3) to local frame (x along-track, y orbit normal, z zenith)
 #: for velocity-nadir attitude: the columns are e1, e2, e3 in local coordinates.
@@ -150,3 +151,23 @@ def eclipse_half_arc(radius, beta):
         ratio = np.where(cos_beta > cos_xi, cos_xi / np.where(cos_beta > 0, cos_beta, 1.0), 1.0)
     half = np.arccos(np.clip(ratio, -1.0, 1.0))
     return float(half) if half.ndim == 0 else half
+
+
+#: Nodal rate of a Sun-synchronous orbit in the paper's sign (Eq 43), rad/s: the node must
+#: turn east with the mean Sun, whose right ascension grows at L̇ = 0.98564735°/day
+#: (Appendix A, Table A1), so Ω̇ = −L̇.
+SUN_SYNCHRONOUS_RATE = -MEAN_LONGITUDE_RATE / k.SECONDS_PER_DAY
+
+
+def sun_synchronous_inclination(radius):
+    """The inclination i (rad) at which the node of a circular orbit of radius R (m) turns
+    with the mean Sun, Ω̇ = −L̇ (paper's sign), or NaN if no inclination reaches it.
+
+    Eq 44 is Ω̇(i) = Ω̇(0) cos i, so cos i = −L̇ / Ω̇(0) with Ω̇(0) the library's
+    :attr:`~cubesat_thermal.orbit.CircularOrbit.nodal_regression_rate` of the equatorial
+    orbit of the same radius. Above about 5970 km of altitude the J₂ torque is too weak
+    (|Ω̇(0)| < L̇) and NaN is returned.
+    """
+    rate_equatorial = CircularOrbit(check_radius(radius), 0.0).nodal_regression_rate
+    cosine = SUN_SYNCHRONOUS_RATE / rate_equatorial
+    return float(np.arccos(cosine)) if abs(cosine) <= 1.0 else float("nan")

@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import constants as k
-from ..orbit import CircularOrbit, check_radius
+from ..orbit import SUN_SYNCHRONOUS_RATE, CircularOrbit, check_radius, sun_synchronous_inclination
 from ..sun import MEAN_LONGITUDE_RATE, OBLIQUITY, julian_date, sun_right_ascension_declination
 from .style import TALL, WIDE, new_figure
 
@@ -33,11 +33,6 @@ __all__ = ["SUN_SYNCHRONOUS_RATE", "sun_synchronous_inclination", "keplerian_ele
 #: The paper's launch instant of Libertad 2, 2019-04-19 0 h UTC (t = 0 of Figs 12-13).
 LAUNCH = _dt.datetime(2019, 4, 19)
 
-#: Nodal rate of a Sun-synchronous orbit in the paper's sign (Eq 43), rad/s: the node must
-#: turn east with the mean Sun, whose right ascension grows at L̇ = 0.98564735°/day
-#: (Appendix A, Table A1), so Ω̇ = −L̇.
-SUN_SYNCHRONOUS_RATE = -MEAN_LONGITUDE_RATE / k.SECONDS_PER_DAY
-
 EQUATOR_COLOR = "#3a78c2"
 ORBIT_COLOR = "#222222"
 ECLIPTIC_COLOR = "#d98c00"
@@ -46,20 +41,6 @@ NODE_COLOR = "#59a14f"
 SUN_COLOR = "#d98c00"
 ALTITUDE_COLORS = ("#4e79a7", "#222222", "#b07aa1", "#76b7b2", "#f28e2b")
 DEG_PER_DAY = np.degrees(1.0) * k.SECONDS_PER_DAY      # rad/s -> °/day
-
-
-def sun_synchronous_inclination(radius):
-    """The inclination i (rad) at which the node of a circular orbit of radius R (m) turns
-    with the mean Sun, Ω̇ = −L̇ (paper's sign), or NaN if no inclination reaches it.
-
-    Eq 44 is Ω̇(i) = Ω̇(0) cos i, so cos i = −L̇ / Ω̇(0) with Ω̇(0) the library's
-    :attr:`~cubesat_thermal.orbit.CircularOrbit.nodal_regression_rate` of the equatorial
-    orbit of the same radius. Above about 5970 km of altitude the J₂ torque is too weak
-    (|Ω̇(0)| < L̇) and NaN is returned.
-    """
-    rate_equatorial = CircularOrbit(check_radius(radius), 0.0).nodal_regression_rate
-    cosine = SUN_SYNCHRONOUS_RATE / rate_equatorial
-    return float(np.arccos(cosine)) if abs(cosine) <= 1.0 else float("nan")
 
 
 def wrap_degrees(angle_deg, centre=0.0):

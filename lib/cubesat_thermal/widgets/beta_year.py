@@ -8,7 +8,7 @@
 (18.5, 35.0)
 >>> explorer.controls["altitude"].value = 0.0
 >>> explorer.error
-"radius must lie in (6.378e+06, inf] m (Earth's radius is 6378 km), got 6378000.0"
+"radius must lie in (6.378e+06, inf) m (Earth's radius is 6378 km), got 6378000.0"
 
 Controls: the launch date (a date picker, 0 h UTC of that day), the inclination i and
 the RAAN Ω₀ at launch (degrees) and the altitude above R_E (km). Each change recomputes

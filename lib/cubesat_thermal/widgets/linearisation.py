@@ -7,7 +7,7 @@ the nonlinear Eq 1, as the bare-surface emissivity ε_u and the heat capacity C 
 (65.2, 270.24)
 >>> explorer.controls["heat_capacity"].value = 0.0
 >>> explorer.error
-'heat_capacity must lie in (0, inf] J/K, got 0.0'
+'heat_capacity must lie in (0, inf) J/K, got 0.0'
 
 Sliders: ε_u (the bare surfaces and, through Eq 18, the cell faces) and C in J/K. Each
 change solves the periodic Eq 1 (:func:`~cubesat_thermal.thermal.periodic_temperature`)

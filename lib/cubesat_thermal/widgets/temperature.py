@@ -8,7 +8,7 @@ change.
 (270.24, 65.2)
 >>> explorer.controls["heat_capacity"].value = 0.0
 >>> explorer.error
-'heat_capacity must lie in (0, inf] J/K, got 0.0'
+'heat_capacity must lie in (0, inf) J/K, got 0.0'
 
 Sliders: T(0) in K (0 to 400 K; 0 K is refused by the library), the heat capacity C in
 J/K (0 to 3686.4 J/K, four kilograms of aluminium, in steps of 9.6 J/K so that the
