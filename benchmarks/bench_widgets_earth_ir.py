@@ -7,27 +7,15 @@ matplotlib.use("Agg")
 
 from cubesat_thermal.widgets import EarthIRExplorer  # noqa: E402
 
+from _common import alternating  # noqa: E402
+
 EXPLORER = EarthIRExplorer(draw=False)
-
-
-def _alternating(**moves):
-    """compute(**values) with one slider flipped between two values on each call."""
-    values = EXPLORER.values()
-    (name, (first, second)), = moves.items()
-    flip = [first, second]
-
-    def run():
-        flip.reverse()
-        values[name] = flip[0]
-        return EXPLORER.compute(**values)
-
-    return run
 
 
 def cases():
     yield ("EarthIRExplorer.compute, altitude 732 <-> 1500 km",
-           _alternating(altitude_km=(732.0, 1500.0)), "budget 150 ms")
+           alternating(EXPLORER, altitude_km=(732.0, 1500.0)), "budget 150 ms")
     yield ("EarthIRExplorer.compute, eps_u 0.05 <-> 0.6",
-           _alternating(eps_u=(0.05, 0.6)), "budget 150 ms")
+           alternating(EXPLORER, eps_u=(0.05, 0.6)), "budget 150 ms")
     yield ("EarthIRExplorer.draw (not in the budget)",
            lambda: matplotlib.pyplot.close(EXPLORER.draw(EXPLORER.state)), "figure only, after compute")

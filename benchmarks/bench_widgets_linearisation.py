@@ -10,30 +10,18 @@ from cubesat_thermal.plots.linearisation import load_modes  # noqa: E402
 from cubesat_thermal.spacecraft import libertad2  # noqa: E402
 from cubesat_thermal.widgets import LinearisationExplorer  # noqa: E402
 
+from _common import alternating  # noqa: E402
+
 EXPLORER = LinearisationExplorer(draw=False)
-
-
-def _alternating(**moves):
-    """compute(**values) with one slider flipped between two values on each call."""
-    values = EXPLORER.values()
-    (name, (first, second)), = moves.items()
-    flip = [first, second]
-
-    def run():
-        flip.reverse()
-        values[name] = flip[0]
-        return EXPLORER.compute(**values)
-
-    return run
 
 
 def cases():
     yield ("LinearisationExplorer.compute, eps_u 0.05 <-> 0.6",
-           _alternating(eps_u=(0.05, 0.6)), "budget 150 ms")
+           alternating(EXPLORER, eps_u=(0.05, 0.6)), "budget 150 ms")
     yield ("LinearisationExplorer.compute, C 921.6 <-> 3000 J/K",
-           _alternating(heat_capacity=(921.6, 3000.0)), "budget 150 ms")
+           alternating(EXPLORER, heat_capacity=(921.6, 3000.0)), "budget 150 ms")
     yield ("LinearisationExplorer.compute, C 921.6 <-> 1.6 J/K",
-           _alternating(heat_capacity=(921.6, 1.6)), "budget 150 ms (1.6 J/K, the smallest C > 0 the slider steps to)")
+           alternating(EXPLORER, heat_capacity=(921.6, 1.6)), "budget 150 ms (1.6 J/K, the smallest C > 0 the slider steps to)")
     yield ("LinearisationExplorer set-up: load_modes, 256 modes",
            lambda: load_modes(libertad2(), n_modes=256), "once, when the explorer is built")
     yield ("LinearisationExplorer.draw (not in the budget)",
