@@ -12,34 +12,29 @@ face, and how it changes with the β angle (chapter 02).
 
 The functions take :class:`~cubesat_thermal.fluxes.HeatLoads` (any grid of true
 anomalies ν, in rad, covering 0 to 2π) and draw ``loads.solar``; the eclipse band is
-where the library's :func:`~cubesat_thermal.orbit.in_eclipse` says the satellite is
-in Earth's shadow, so the shading and the zeros of Q_S always agree.
+the arc of Earth's cylindrical shadow from :func:`~cubesat_thermal.orbit.eclipse_half_arc`,
+the same condition :func:`~cubesat_thermal.orbit.in_eclipse` applies, so the shading and
+the zeros of Q_S always agree.
 """
 
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..orbit import CircularOrbit, check_beta, in_eclipse
+from ..orbit import CircularOrbit, check_beta, eclipse_half_arc
 from ..spacecraft import FACE_NAMES
 from .style import FACE_COLORS, SOURCE_COLORS, SOURCE_LABELS, WIDE, degree_axis, new_figure, shade_eclipse
 
 __all__ = ["solar_flux_figure", "solar_faces_figure", "solar_beta_figure", "solar_mean_beta_figure"]
 
-#: Resolution, degrees of ν, with which the eclipse arc is located for shading.
-ECLIPSE_STEP_DEG = 0.01
 
 
-def eclipse_arc_degrees(radius, beta, step_deg=ECLIPSE_STEP_DEG):
+def eclipse_arc_degrees(radius, beta):
     """(start, stop) of the eclipse arc in degrees of ν, or None when the orbit sees no
-    shadow (|β| ≥ ξ). Found from :func:`in_eclipse` on a grid of ``step_deg``, each end
-    good to half a step. The shadow is centred on ν = 180°, so it is one arc."""
-    beta = float(check_beta(beta))
-    nu_deg = np.arange(0.0, 360.0, step_deg) + 0.5 * step_deg
-    dark = in_eclipse(beta, np.radians(nu_deg), radius)
-    if not dark.any():
+    shadow (|β| ≥ ξ): 180° ∓ w with w from :func:`~cubesat_thermal.orbit.eclipse_half_arc`."""
+    half = eclipse_half_arc(radius, float(check_beta(beta)))
+    if half <= 0.0:
         return None
-    inside = nu_deg[dark]
-    return float(inside[0] - 0.5 * step_deg), float(inside[-1] + 0.5 * step_deg)
+    return 180.0 - float(np.degrees(half)), 180.0 + float(np.degrees(half))
 
 
 def _shade(ax, radius, beta):
