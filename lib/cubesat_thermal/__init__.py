@@ -15,7 +15,7 @@ from .viewfactors import earth_ir_view_factor, albedo_view_factor
 from .fluxes import HeatLoads, LoadFactors, heat_loads, load_factors
 from .sun import (earth_sun_distance, julian_date, solar_irradiance, solar_vector, sun_mean_anomaly,
                   sun_right_ascension_declination)
-from .seasons import YearlyExtremes, beta_angle, beta_grid, yearly_extremes
+from .seasons import YearlyExtremes, beta_angle, beta_contributions, beta_grid, yearly_extremes
 from .thermal import (OrbitHeatLoad, PeriodicTemperature, TemperatureExtremes, extremes_vs_beta, load_breakpoints,
                       mean_temperature, orbit_heat_load, periodic_temperature, time_constant, transient_temperature)
 from .fourier import FourierSeries, LinearResponse, fourier_coefficients, jensen_gap, linear_response
@@ -35,7 +35,7 @@ __all__ = [
     "MeanLoadEstimate", "MonteCarloEstimate", "albedo_view_factor_mc", "earth_ir_view_factor_mc", "mean_heat_load_mc",
     "TwoNodeExtremes", "TwoNodeTemperature", "TwoNodeYear", "TwoNodeYearlyExtremes", "two_node_extremes_vs_beta",
     "two_node_periodic", "two_node_year", "two_node_yearly_extremes",
-    "YearlyExtremes", "beta_grid", "yearly_extremes",
+    "YearlyExtremes", "beta_contributions", "beta_grid", "yearly_extremes",
     "OrbitHeatLoad", "PeriodicTemperature", "TemperatureExtremes", "extremes_vs_beta", "load_breakpoints",
     "mean_temperature", "orbit_heat_load", "periodic_temperature", "time_constant", "transient_temperature",
     "FourierSeries", "LinearResponse", "fourier_coefficients", "jensen_gap", "linear_response",

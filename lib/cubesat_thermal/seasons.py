@@ -22,9 +22,9 @@ import numpy as np
 
 from . import constants as k
 from ._validation import in_range
-from .orbit import CircularOrbit
+from .orbit import CircularOrbit, orbit_normal
 from .spacecraft import Spacecraft
-from .sun import JULIAN_DATE_MAX, JULIAN_DATE_MIN, julian_date, solar_vector
+from .sun import JULIAN_DATE_MAX, JULIAN_DATE_MIN, julian_date, solar_vector, sun_right_ascension_declination
 
 
 def beta_angle(days, orbit, launch):
@@ -54,6 +54,47 @@ def beta_angle(days, orbit, launch):
     normal = orbit.normal(days * k.SECONDS_PER_DAY)
     sine = np.clip(np.sum(sun * normal, axis=-1), -1.0, 1.0)
     return np.arcsin(sine)
+
+
+def beta_contributions(orbit, launch, days):
+    """β(t) taken apart, rad, each shaped like ``days`` (days after ``launch``).
+
+    sin β = ŝ · l̂ with ŝ from Eq 45 and l̂ from Eq 42 works out to
+    sin β = cos δ_s sin i sin(Ω − Ω_s) + sin δ_s cos i: the orbit's inclination, the
+    angle Ω − Ω_s between the ascending node and the Sun's right ascension, and the Sun's
+    declination δ_s. Returned (a dict):
+
+    ``beta``: all of it, as :func:`beta_angle`; ``no_declination``: δ_s held at 0, so
+    only Ω − Ω_s moves; ``no_node_drift``: Ω − Ω_s held at its launch value, so only δ_s
+    moves; ``fixed_node``: Ω held at Ω₀ (no J₂ regression) while the Sun goes round;
+    ``node_sun_angle``: Ω − Ω_s (rad, unwrapped); ``declination``: δ_s (rad);
+    ``sun_right_ascension``: Ω_s (rad); ``raan``: Ω(t) (rad).
+    """
+    if not isinstance(orbit, CircularOrbit):
+        raise ValueError(f"orbit must be a CircularOrbit, got {orbit!r}")
+    days = np.asarray(days, dtype=float)
+    beta = beta_angle(days, orbit, launch)          # validates days and launch
+    right_ascension, declination = sun_right_ascension_declination(julian_date(launch) + days)
+    raan = orbit.raan_at(days * k.SECONDS_PER_DAY)
+    inclination = orbit.inclination
+
+    def sine_beta(raan, right_ascension, declination):
+        sun = np.stack([np.cos(declination) * np.cos(right_ascension),
+                        np.cos(declination) * np.sin(right_ascension), np.sin(declination)], axis=-1)
+        return np.arcsin(np.clip(np.sum(sun * orbit_normal(inclination, raan), axis=-1), -1.0, 1.0))
+
+    angle = np.unwrap(np.ravel(raan - right_ascension)).reshape(days.shape)
+    start = float(np.ravel(angle)[0]) if angle.size else 0.0
+    return {
+        "beta": beta,
+        "no_declination": sine_beta(raan, right_ascension, np.zeros_like(declination)),
+        "no_node_drift": sine_beta(np.full_like(angle, start), np.zeros_like(angle), declination),
+        "fixed_node": sine_beta(np.full_like(raan, orbit.raan), right_ascension, declination),
+        "node_sun_angle": angle,
+        "declination": declination,
+        "sun_right_ascension": right_ascension,
+        "raan": raan,
+    }
 
 
 @dataclass(frozen=True)

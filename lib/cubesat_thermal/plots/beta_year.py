@@ -16,7 +16,7 @@ any circular orbit loads the satellite like a polar one with the same β.
 0.0
 
 β itself always comes from :func:`~cubesat_thermal.seasons.beta_angle` (Eqs 41-45).
-:func:`beta_contributions` recomputes sin β = ŝ · l̂ with one ingredient held still (the
+:func:`~cubesat_thermal.seasons.beta_contributions` recomputes sin β = ŝ · l̂ with one ingredient held still (the
 Sun's declination, or the angle between the node and the Sun, or the node itself), a
 what-if for the figure that takes β apart; its unmodified curve equals ``beta_angle``.
 """
@@ -27,10 +27,9 @@ import numpy as np
 from matplotlib.patches import Arc, Circle, Rectangle
 
 from .. import constants as k
-from ..orbit import CircularOrbit, orbit_normal
-from ..seasons import beta_angle
-from ..sun import julian_date, sun_right_ascension_declination
-from .style import SOURCE_COLORS, SOURCE_LABELS, TALL, WIDE, new_figure
+from ..orbit import CircularOrbit
+from ..seasons import beta_angle, beta_contributions
+from .style import SOURCE_COLORS, SOURCE_LABELS, WIDE, new_figure
 
 __all__ = ["beta_year_summary", "eclipse_free_spans", "beta_contributions", "beta_year_figure",
            "beta_decomposition_figure", "polar_orbits_figure", "orbit_equivalence_figure"]
@@ -87,47 +86,6 @@ def beta_year_summary(days, orbit, launch):
         "eclipse_free": spans,
         "eclipse_free_days": float(sum(b - a for a, b in spans)),
         "node_rate": -orbit.nodal_regression_rate,
-    }
-
-
-def beta_contributions(orbit, launch, days):
-    """β(t) taken apart, rad, each shaped like ``days`` (days after ``launch``).
-
-    sin β = ŝ · l̂ with ŝ from Eq 45 and l̂ from Eq 42 works out to
-    sin β = cos δ_s sin i sin(Ω − Ω_s) + sin δ_s cos i: the orbit's inclination, the
-    angle Ω − Ω_s between the ascending node and the Sun's right ascension, and the Sun's
-    declination δ_s. Returned (a dict):
-
-    ``beta``: all of it, as :func:`beta_angle`; ``no_declination``: δ_s held at 0, so
-    only Ω − Ω_s moves; ``no_node_drift``: Ω − Ω_s held at its launch value, so only δ_s
-    moves; ``fixed_node``: Ω held at Ω₀ (no J₂ regression) while the Sun goes round;
-    ``node_sun_angle``: Ω − Ω_s (rad, unwrapped); ``declination``: δ_s (rad);
-    ``sun_right_ascension``: Ω_s (rad); ``raan``: Ω(t) (rad).
-    """
-    if not isinstance(orbit, CircularOrbit):
-        raise ValueError(f"orbit must be a CircularOrbit, got {orbit!r}")
-    days = np.asarray(days, dtype=float)
-    beta = beta_angle(days, orbit, launch)          # validates days and launch
-    right_ascension, declination = sun_right_ascension_declination(julian_date(launch) + days)
-    raan = orbit.raan_at(days * k.SECONDS_PER_DAY)
-    inclination = orbit.inclination
-
-    def sine_beta(raan, right_ascension, declination):
-        sun = np.stack([np.cos(declination) * np.cos(right_ascension),
-                        np.cos(declination) * np.sin(right_ascension), np.sin(declination)], axis=-1)
-        return np.arcsin(np.clip(np.sum(sun * orbit_normal(inclination, raan), axis=-1), -1.0, 1.0))
-
-    angle = np.unwrap(np.ravel(raan - right_ascension)).reshape(days.shape)
-    start = float(np.ravel(angle)[0]) if angle.size else 0.0
-    return {
-        "beta": beta,
-        "no_declination": sine_beta(raan, right_ascension, np.zeros_like(declination)),
-        "no_node_drift": sine_beta(np.full_like(angle, start), np.zeros_like(angle), declination),
-        "fixed_node": sine_beta(np.full_like(raan, orbit.raan), right_ascension, declination),
-        "node_sun_angle": angle,
-        "declination": declination,
-        "sun_right_ascension": right_ascension,
-        "raan": raan,
     }
 
 
