@@ -14,3 +14,17 @@ def alternating(explorer, **moves):
         return explorer.compute(**values)
 
     return run
+
+
+def best_of(function, repeat=5):
+    """The shortest of ``repeat`` timed calls after one warm-up call, s (for ratios
+    that a benchmark prints in its notes)."""
+    import time
+
+    function()
+    best = float("inf")
+    for _ in range(repeat):
+        start = time.perf_counter()
+        function()
+        best = min(best, time.perf_counter() - start)
+    return best

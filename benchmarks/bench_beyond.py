@@ -6,7 +6,6 @@ Run with ``python benchmarks/run.py bench_beyond.py``.
 """
 
 import datetime as dt
-import time
 
 import numpy as np
 
@@ -16,6 +15,7 @@ from cubesat_thermal import sun
 from cubesat_thermal.fluxes import face_normals_local
 from cubesat_thermal.two_node import two_node_periodic, two_node_year
 from cubesat_thermal.widgets import InsulationExplorer, RayTracingExplorer, RealSunExplorer
+from _common import best_of  # noqa: E402
 
 R = 7110e3
 SC = ct.libertad2()
@@ -24,16 +24,6 @@ LAUNCH = dt.datetime(2019, 4, 19)
 DAYS = np.arange(0.0, 366.0)
 MLI = (460.8, 460.8, 0.02, 0.003)
 RAYS = 10**6
-
-
-def _best(function, repeat=3):
-    function()
-    best = float("inf")
-    for _ in range(repeat):
-        start = time.perf_counter()
-        function()
-        best = min(best, time.perf_counter() - start)
-    return best
 
 
 def cases():
@@ -51,8 +41,8 @@ def cases():
     def albedo_orbit():
         return rt.albedo_view_factor_mc(bottom, orbit_suns, R, RAYS, seed=1)
 
-    ir_rate = RAYS / _best(ir)
-    albedo_rate = RAYS / _best(albedo)
+    ir_rate = RAYS / best_of(ir)
+    albedo_rate = RAYS / best_of(albedo)
     yield (f"earth_ir_view_factor_mc, {RAYS:,} rays", ir, f"{ir_rate / 1e6:.1f} million rays per second")
     yield (f"albedo_view_factor_mc, {RAYS:,} rays, one sun", albedo, f"{albedo_rate / 1e6:.1f} million rays per second")
     yield (f"albedo_view_factor_mc, {RAYS:,} rays, {len(orbit_suns)} suns", albedo_orbit,

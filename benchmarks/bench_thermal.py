@@ -5,27 +5,17 @@ Run with ``make bench`` (or ``python benchmarks/run.py bench_thermal.py``). The
 transient is timed here once more, outside the table, to print the speed ratio.
 """
 
-import time
 
 import numpy as np
 
 import cubesat_thermal as ct
 from cubesat_thermal.thermal import extremes_vs_beta, periodic_temperature, transient_temperature
+from _common import best_of  # noqa: E402
 
 RADIUS = 7110e3
 PERIODS = 50
 EMISSIVITIES = (0.05, 0.1, 0.5)
 BETAS = np.radians(np.arange(0.0, 91.0, 1.0))          # 91 values
-
-
-def _best(function, repeat=5):
-    function()
-    best = float("inf")
-    for _ in range(repeat):
-        start = time.perf_counter()
-        function()
-        best = min(best, time.perf_counter() - start)
-    return best
 
 
 def cases():
@@ -42,7 +32,7 @@ def cases():
     def sweep():
         return extremes_vs_beta(crafts, RADIUS, BETAS)
 
-    ratio = _best(transient, 3) / _best(periodic, 20)
+    ratio = best_of(transient, 3) / best_of(periodic, 20)
     yield ("periodic_temperature, beta = 0", periodic,
            f"target: >= 50x faster than the 50-period transient (measured ratio {ratio:.0f}x)")
     yield (f"transient_temperature, {PERIODS} periods, beta = 0", transient,
