@@ -29,7 +29,7 @@ from matplotlib.patches import Arc, Circle, Rectangle
 from .. import constants as k
 from ..orbit import CircularOrbit
 from ..seasons import beta_angle, beta_contributions
-from .style import SOURCE_COLORS, SOURCE_LABELS, WIDE, new_figure
+from .style import SOURCE_COLORS, SOURCE_LABELS, WIDE, month_axis, new_figure
 
 __all__ = ["beta_year_summary", "eclipse_free_spans", "beta_contributions", "beta_year_figure",
            "beta_decomposition_figure", "polar_orbits_figure", "orbit_equivalence_figure"]
@@ -42,7 +42,6 @@ EARTH_COLOR = "#c9d6e3"          # the paper's light-grey disk, tinted
 SHADOW_COLOR = "0.35"            # the paper's dark-grey eclipse zone
 REFERENCE_COLOR = "0.55"
 
-_MONTHS = ("Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec")
 
 
 def eclipse_free_spans(days, beta, radius):
@@ -87,28 +86,6 @@ def beta_year_summary(days, orbit, launch):
         "eclipse_free_days": float(sum(b - a for a, b in spans)),
         "node_rate": -orbit.nodal_regression_rate,
     }
-
-
-def _month_axis(ax, launch, days):
-    """A top axis with the first of each month (the year under January)."""
-    start = launch.replace(tzinfo=None) if isinstance(launch, _dt.datetime) else launch
-    first, last = float(np.min(days)), float(np.max(days))
-    ticks, labels = [], []
-    month = _dt.datetime(start.year, start.month, 1)
-    while True:
-        offset = (month - start).total_seconds() / k.SECONDS_PER_DAY
-        if offset > last:
-            break
-        if offset >= first:
-            ticks.append(offset)
-            name = _MONTHS[month.month - 1]
-            labels.append(f"{name}\n{month.year}" if month.month == 1 or not labels else name)
-        month = _dt.datetime(month.year + (month.month == 12), month.month % 12 + 1, 1)
-    top = ax.secondary_xaxis("top")
-    top.set_xticks(ticks)
-    top.set_xticklabels(labels, fontsize=8)
-    top.tick_params(length=3)
-    return top
 
 
 def _launch_text(launch):
@@ -157,7 +134,7 @@ def draw_beta_year(ax, summary, launch, reference=None, ylim=None, marks=True, m
     ax.set_xlabel(f"days since launch ({_launch_text(launch)})")
     ax.set_ylabel(r"$\beta$ (°)")
     if months and isinstance(launch, _dt.datetime):
-        _month_axis(ax, launch, days)
+        month_axis(ax, launch, days)
     return ax
 
 

@@ -27,7 +27,7 @@ from ..sun import earth_sun_distance, julian_date, solar_irradiance
 from ..units import celsius
 from ..viewfactors import albedo_view_factor, earth_ir_view_factor
 from .extremes import BAND_COLOR, BRANCH_COLORS, EMISSIVITY_LINESTYLES
-from .style import ECLIPSE_COLOR, WIDE, degree_axis, new_figure
+from .style import ECLIPSE_COLOR, WIDE, degree_axis, month_axis, new_figure
 
 __all__ = ["TABLE_2_EQ_12", "TABLE_2_ESATAN", "table2_rows", "esatan_ray_estimate", "log_counts",
            "draw_mc_convergence", "mc_convergence_figure", "mc_albedo_figure", "t0_error_rows", "t0_error_figure",
@@ -42,7 +42,6 @@ TABLE_2_ESATAN = (0.0242, 0.2585, 0.8006, 0.0, 0.8404, 0.0247)
 #: One colour per coupling case of the two-node figures, strongest first.
 COUPLING_COLORS = ("#222222", "#d98c00", "#3a78c2", "#59a14f", "#b07aa1")
 
-_MONTHS = ("Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec")
 
 
 def log_counts(n_max, per_decade=8, n_min=10):
@@ -285,26 +284,6 @@ def two_node_year_figure(panels, band=None):
 
 # ------------------------------------------------------------------ the real Sun
 
-def _month_axis(ax, launch, days):
-    """Month names on a top axis for days since ``launch``."""
-    ticks, labels = [], []
-    month = _dt.datetime(launch.year, launch.month, 1)
-    while True:
-        offset = (month - launch).total_seconds() / k.SECONDS_PER_DAY
-        if offset > days[-1]:
-            break
-        if offset >= days[0]:
-            ticks.append(offset)
-            labels.append(f"{_MONTHS[month.month - 1]}\n{month.year}" if month.month == 1 or not labels
-                          else _MONTHS[month.month - 1])
-        month = _dt.datetime(month.year + (month.month == 12), month.month % 12 + 1, 1)
-    top = ax.secondary_xaxis("top")
-    top.set_xticks(ticks)
-    top.set_xticklabels(labels, fontsize=7)
-    top.tick_params(length=3)
-    return top
-
-
 def solar_irradiance_figure(launch, days):
     """I_s(t) over the mission (:func:`~cubesat_thermal.sun.solar_irradiance`), W/m²,
     against days since ``launch`` (a UTC datetime), with the constant 1367 W/m² of the
@@ -333,7 +312,7 @@ def solar_irradiance_figure(launch, days):
     right = ax.secondary_yaxis("right", functions=(lambda s: np.sqrt(k.SOLAR_CONSTANT / np.clip(s, 1.0, None)),
                                                    lambda r: k.SOLAR_CONSTANT / np.clip(r, 1e-3, None) ** 2))
     right.set_ylabel("Earth–Sun distance $r$ (au)")
-    _month_axis(ax, launch, days)
+    month_axis(ax, launch, days, fontsize=7)
     ax.set_ylim(1305.0, 1428.0)
     ax.legend(fontsize=8, loc="lower right")
     return fig
@@ -373,7 +352,7 @@ def real_sun_extremes_figure(constant, real, emissivities, launch=None, band=Non
     low.set_xlabel("time since deployment $t$ (days)")
     low.set_xlim(days[0], days[-1])
     if launch is not None:
-        _month_axis(top, launch, days)
+        month_axis(top, launch, days, fontsize=7)
         fine = np.linspace(days[0], days[-1], int(100 * (days[-1] - days[0])) + 1)
         r = earth_sun_distance(julian_date(launch) + fine)
         for day, name in ((fine[np.argmin(r)], "perihelion"), (fine[np.argmax(r)], "aphelion")):

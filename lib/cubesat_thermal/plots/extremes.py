@@ -75,6 +75,21 @@ def extremes_legend(ax, labels, styles, band=None, loc="best", extra=(), outside
         ax.legend(handles=handles, loc=loc, fontsize=8)
 
 
+def _draw_branches(ax, x, extremes, emissivities, band, styles, linewidth, alpha):
+    """The T_max (red) and T_min (blue) curves of each row of ``extremes`` (K) against
+    ``x`` in °C, one line style per row, over the shaded ``band``; returns the legend
+    labels and the styles used."""
+    t_max, t_min = _rows(extremes.t_max), _rows(extremes.t_min)
+    labels = _labels(emissivities, len(t_max))
+    styles = list(styles) if styles is not None else list(EMISSIVITY_LINESTYLES[:len(t_max)])
+    if band is not None:
+        _shade_band(ax, band, label=False)
+    for upper, lower, style in zip(t_max, t_min, styles):
+        ax.plot(x, celsius(upper), color=BRANCH_COLORS["t_max"], ls=style, lw=linewidth, alpha=alpha)
+        ax.plot(x, celsius(lower), color=BRANCH_COLORS["t_min"], ls=style, lw=linewidth, alpha=alpha)
+    return labels, styles
+
+
 def draw_extremes_vs_beta(ax, sweep, emissivities=None, radius=k.ORBIT_RADIUS, band=None, styles=None,
                           linewidth=1.6, legend=True, mark_xi=True, alpha=1.0):
     """Draw T_max(β) and T_min(β) (Fig 16) of ``sweep`` (a TemperatureExtremes, K,
@@ -83,14 +98,7 @@ def draw_extremes_vs_beta(ax, sweep, emissivities=None, radius=k.ORBIT_RADIUS, b
     T_max red, T_min blue. ``radius`` (m) places the dotted line β = ξ (Eq 4); ``band``
     (low, high) K shades an acceptable range. Returns ``ax``."""
     beta_deg = np.degrees(np.asarray(sweep.beta, dtype=float))
-    t_max, t_min = _rows(sweep.t_max), _rows(sweep.t_min)
-    labels = _labels(emissivities, len(t_max))
-    styles = list(styles) if styles is not None else list(EMISSIVITY_LINESTYLES[:len(t_max)])
-    if band is not None:
-        _shade_band(ax, band, label=False)
-    for upper, lower, style in zip(t_max, t_min, styles):
-        ax.plot(beta_deg, celsius(upper), color=BRANCH_COLORS["t_max"], ls=style, lw=linewidth, alpha=alpha)
-        ax.plot(beta_deg, celsius(lower), color=BRANCH_COLORS["t_min"], ls=style, lw=linewidth, alpha=alpha)
+    labels, styles = _draw_branches(ax, beta_deg, sweep, emissivities, band, styles, linewidth, alpha)
     extra = []
     if mark_xi:
         xi = np.degrees(CircularOrbit(radius).eclipse_half_angle)
@@ -123,14 +131,7 @@ def draw_yearly_extremes(ax, year, emissivities=None, band=None, styles=None, li
     since launch) on ``ax`` in °C against days since deployment, one line style per row,
     with ``band`` (low, high) K shaded. Returns ``ax``."""
     days = np.asarray(year.days, dtype=float)
-    t_max, t_min = _rows(year.t_max), _rows(year.t_min)
-    labels = _labels(emissivities, len(t_max))
-    styles = list(styles) if styles is not None else list(EMISSIVITY_LINESTYLES[:len(t_max)])
-    if band is not None:
-        _shade_band(ax, band, label=False)
-    for upper, lower, style in zip(t_max, t_min, styles):
-        ax.plot(days, celsius(upper), color=BRANCH_COLORS["t_max"], ls=style, lw=linewidth, alpha=alpha)
-        ax.plot(days, celsius(lower), color=BRANCH_COLORS["t_min"], ls=style, lw=linewidth, alpha=alpha)
+    labels, styles = _draw_branches(ax, days, year, emissivities, band, styles, linewidth, alpha)
     ax.set_xlim(days[0], days[-1])
     ax.set_xlabel("time since deployment $t$ (days)")
     ax.set_ylabel("temperature (°C)")

@@ -20,7 +20,7 @@ from matplotlib.patches import Circle
 from .. import constants as k
 from ..orbit import CircularOrbit
 from ..units import altitude_km, minutes
-from .style import ECLIPSE_COLOR, SQUARE, TALL, new_figure
+from .style import ECLIPSE_COLOR, SQUARE, TALL, gecs_axes_3d, new_figure
 
 __all__ = ["orbit_summary", "altitude_table_rows", "orbit_frame_figure", "eclipse_figure",
            "altitude_figure"]
@@ -138,15 +138,7 @@ def orbit_frame_figure(radius=k.ORBIT_RADIUS, true_anomaly=np.radians(50.0), vie
     ax.plot([0, centre[0]], [0, 0], [0, centre[2]], color="0.4", lw=0.7, ls="--", zorder=3)
 
     lim = 1.3 * r
-    ax.set_xlim(-lim, lim)
-    ax.set_ylim(-lim, lim)
-    ax.set_zlim(-lim, lim)
-    ax.set_box_aspect((1, 1, 1))
-    ax.set_xlabel(r"$X$ along $\hat{u}_1$ (1000 km)")
-    ax.set_ylabel(r"$Y$ along $\hat{u}_2$ (1000 km)")
-    ax.set_zlabel(r"$Z$ along $\hat{u}_3$ (1000 km)")
-    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
-        axis.set_pane_color((1, 1, 1, 0))
+    gecs_axes_3d(ax, lim, "(1000 km)")
     ticks = np.arange(-8, 9, 4)
     ax.set_xticks(ticks)
     ax.set_yticks(ticks)
@@ -264,8 +256,6 @@ def altitude_figure(altitudes=np.linspace(200e3, 2000e3, 181), band=(600e3, 900e
     """ξ (Eq 4), P (Eq 10) and the β = 0 eclipse duration 2ξ/ω against the orbit's
     altitude (m, above R_E), with the paper's 600–900 km range shaded and the orbit of
     radius ``mark`` (m) marked."""
-    import matplotlib.pyplot as plt
-
     altitudes = np.asarray(altitudes, dtype=float)
     rows = altitude_table_rows(k.EARTH_RADIUS + altitudes)
     h, xi, period, _, eclipse, _ = (np.array(c) for c in zip(*rows))

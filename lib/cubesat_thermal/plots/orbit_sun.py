@@ -22,9 +22,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import constants as k
-from ..orbit import SUN_SYNCHRONOUS_RATE, CircularOrbit, check_radius, sun_synchronous_inclination
-from ..sun import MEAN_LONGITUDE_RATE, OBLIQUITY, julian_date, sun_right_ascension_declination
-from .style import TALL, WIDE, new_figure
+from ..orbit import SUN_SYNCHRONOUS_RATE, CircularOrbit, sun_synchronous_inclination
+from ..sun import OBLIQUITY, julian_date, sun_right_ascension_declination
+from .style import TALL, WIDE, gecs_axes_3d, new_figure
 
 __all__ = ["SUN_SYNCHRONOUS_RATE", "sun_synchronous_inclination", "keplerian_elements_figure",
            "nodal_rate_figure", "ecliptic_figure", "sun_coordinates_figure", "sun_check_figure",
@@ -92,15 +92,7 @@ def _frame(ax, length, labels=(r"$\hat{u}_1$", r"$\hat{u}_2$", r"$\hat{u}_3$")):
 
 def _finish_3d(ax, lim, view, unit_label):
     ax.grid(False)
-    ax.set_xlim(-lim, lim)
-    ax.set_ylim(-lim, lim)
-    ax.set_zlim(-lim, lim)
-    ax.set_box_aspect((1, 1, 1))
-    ax.set_xlabel(rf"$X$ along $\hat{{u}}_1$ {unit_label}")
-    ax.set_ylabel(rf"$Y$ along $\hat{{u}}_2$ {unit_label}")
-    ax.set_zlabel(rf"$Z$ along $\hat{{u}}_3$ {unit_label}")
-    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
-        axis.set_pane_color((1, 1, 1, 0))
+    gecs_axes_3d(ax, lim, unit_label)
     ax.view_init(elev=view[0], azim=view[1])
 
 

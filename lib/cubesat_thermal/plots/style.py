@@ -1,6 +1,8 @@
 """One look for every figure of the book: sizes, colours for each heat source and face,
 and axis helpers that label in the units readers use (degrees, minutes, °C)."""
 
+import datetime as _dt
+
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -68,3 +70,44 @@ def degree_axis(ax, axis="x", label=r"true anomaly $\nu$ (°)", start=0, stop=36
 def shade_eclipse(ax, start_deg, stop_deg, label="eclipse"):
     """Grey band over an eclipse arc given in degrees of true anomaly."""
     ax.axvspan(start_deg, stop_deg, color=ECLIPSE_COLOR, zorder=0, label=label, lw=0)
+
+
+_MONTHS = ("Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec")
+
+
+def month_axis(ax, launch, days, fontsize=8):
+    """A top axis naming the first of each month (the year under January) for an x axis
+    in days since ``launch`` (a datetime), over the range of ``days``."""
+    start = launch.replace(tzinfo=None)
+    first, last = float(np.min(days)), float(np.max(days))
+    ticks, labels = [], []
+    month = _dt.datetime(start.year, start.month, 1)
+    while True:
+        offset = (month - start).total_seconds() / 86400.0
+        if offset > last:
+            break
+        if offset >= first:
+            ticks.append(offset)
+            name = _MONTHS[month.month - 1]
+            labels.append(f"{name}\n{month.year}" if month.month == 1 or not labels else name)
+        month = _dt.datetime(month.year + (month.month == 12), month.month % 12 + 1, 1)
+    top = ax.secondary_xaxis("top")
+    top.set_xticks(ticks)
+    top.set_xticklabels(labels, fontsize=fontsize)
+    top.tick_params(length=3)
+    return top
+
+
+def gecs_axes_3d(ax, lim, unit_label):
+    """A 3-D axes framed as the geocentric equatorial system: equal limits ±``lim``,
+    cubic box, X, Y, Z labelled along û₁, û₂, û₃ with ``unit_label``, clear panes."""
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_zlim(-lim, lim)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlabel(rf"$X$ along $\hat{{u}}_1$ {unit_label}")
+    ax.set_ylabel(rf"$Y$ along $\hat{{u}}_2$ {unit_label}")
+    ax.set_zlabel(rf"$Z$ along $\hat{{u}}_3$ {unit_label}")
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_pane_color((1, 1, 1, 0))
+    return ax
