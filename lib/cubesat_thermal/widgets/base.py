@@ -10,7 +10,7 @@ import html
 
 import ipywidgets as widgets
 import matplotlib.pyplot as plt
-from IPython.display import clear_output, display
+from IPython.display import display
 
 
 def slider(description, value, low, high, step, unit="", readout_format=".2f"):
@@ -73,20 +73,30 @@ class Explorer:
         self.state = state
         self.message.value = self.readout(state)
         if self._draw_figures:
-            with self.output:
-                clear_output(wait=True)
-                fig = self.draw(state)
-                if fig is not None:
-                    plt.show(fig) if _in_kernel() else None
-                    plt.close(fig)
+            fig = self.draw(state)
+            if fig is not None:
+                self._show(fig)
+                plt.close(fig)
+
+    def _show(self, fig):
+        """Put ``fig`` into the output area by setting the Output widget's outputs, not by
+        capturing display messages with ``with self.output:``: capture depends on the
+        client routing messages by id, and a notebook executed head-less (nbclient, as
+        the book build and nbval do) can stall on it. Outside a kernel there is no
+        display formatter, and nothing is shown."""
+        shell = _shell()
+        if shell is None:
+            return
+        data, metadata = shell.display_formatter.format(fig)
+        self.output.outputs = ({"output_type": "display_data", "data": data, "metadata": metadata},)
 
     def _ipython_display_(self):
         display(self.widget)
 
 
-def _in_kernel():
+def _shell():
     try:
         from IPython import get_ipython
     except ImportError:  # pragma: no cover
-        return False
-    return get_ipython() is not None
+        return None
+    return get_ipython()
