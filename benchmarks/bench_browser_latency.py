@@ -4,12 +4,13 @@ For every explorer of every chapter (the chapter opened in JupyterLab and run wi
 Run All Cells), the first slider is moved by STEPS key presses on its handle, one at a
 time. Each step is timed in the page (``performance.now()``) from the keydown event to
 
-- "to DOM": the new image (a different src) in the explorer's Output widget, and
+- "to DOM": the new image (a new element or a different src) in the explorer's Output
+  widget, and
 - "to pixels": that image decoded and the next animation frame started.
 
 The table gives the median and the maximum over the steps (one warm-up step first, not
 counted). The run.py line of each explorer is the best time of one further step seen
-from Python (key press to new src), noted with the in-page median and maximum.
+from Python (key press to painted frame), noted with the in-page median and maximum.
 
 Needs Chromium, Playwright and JupyterLab (``make bench`` installs the last two); says
 so and measures nothing without them. Starts one JupyterLab server on a temporary copy
@@ -35,7 +36,10 @@ ARM = """(root, handle) => {
     handle.addEventListener('keydown', () => { lat.t0 = performance.now(); }, {once: true, capture: true});
     const obs = new MutationObserver(() => {
         const img = root.querySelector(sel);
-        if (!img || img.getAttribute('src') === before || lat.dom !== null || lat.t0 === null) return;
+        // a new image element, or a new src: the frame arrived (an identical PNG of an
+        // unchanged figure still arrives as a new element of the re-rendered output)
+        if (!img || (img === img0 && img.getAttribute('src') === before) || lat.dom !== null
+            || lat.t0 === null) return;
         lat.dom = performance.now() - lat.t0;
         obs.disconnect();
         img.decode().catch(() => null).then(() => requestAnimationFrame(() => {
@@ -66,15 +70,12 @@ def _timed_step(page, root, handle, direction, timeout=60_000):
     return lat["dom"], lat["painted"], direction
 
 
-def _python_step(root, handle):
-    """A zero-argument function: one key press, until the new image is in the DOM."""
+def _python_step(page, root, handle):
+    """A zero-argument function: one key press, until its new frame is painted."""
     state = {"direction": "ArrowRight"}
 
     def run():
-        state["direction"] = _direction(handle, state["direction"])
-        before = L.explorer_image(root)
-        handle.press(state["direction"])
-        L.wait_image_change(root, before)
+        *_, state["direction"] = _timed_step(page, root, handle, state["direction"])
 
     return run
 
@@ -125,7 +126,7 @@ def cases(prefixes=(), steps=STEPS):
                                 dom.append(d)
                                 painted.append(px)
                         ROWS.append((name, i, title, slider, dom, painted))
-                        yield (f"{name[:2]} #{i} {slider}"[:58], _python_step(root, handle),
+                        yield (f"{name[:2]} #{i} {slider}"[:58], _python_step(page, root, handle),
                                f"in page: to pixels median {statistics.median(painted):.0f} ms, "
                                f"max {max(painted):.0f} ms over {len(painted)} steps; budget {BUDGET_MS} ms")
                 finally:
