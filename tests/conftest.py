@@ -28,3 +28,13 @@ def sky():
     def make(irradiance):
         return Environment(solar_irradiance=irradiance)
     return make
+
+
+@pytest.fixture(autouse=True)
+def _fresh_geometries():
+    """Every test builds its load geometries afresh: a geometry kept by an earlier test
+    would hide a fault in the code that builds it."""
+    from cubesat_thermal.orbit_load import clear_geometry_cache
+
+    clear_geometry_cache()
+    yield

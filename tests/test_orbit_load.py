@@ -7,7 +7,9 @@ import pytest
 
 import cubesat_thermal as ct
 from cubesat_thermal import constants as k
+from cubesat_thermal.environment import Environment
 from cubesat_thermal.orbit_load import load_breakpoints, load_geometry, orbit_heat_load, solar_mean
+from cubesat_thermal.spacecraft import cubesat, libertad2
 from cubesat_thermal.thermal import periodic_temperature, transient_temperature
 
 R = 7110e3
@@ -160,3 +162,25 @@ def test_sampled_load_steps_at_the_eclipse_edges():
     for bad in (0, -1.0, float("nan"), "4", None):
         with pytest.raises(ValueError, match="samples_per_degree"):
             load.sampled(bad)
+
+
+def test_kept_geometry_is_the_one_built_afresh_and_keyed_by_all_it_depends_on():
+    from cubesat_thermal.orbit_load import _GEOMETRIES, clear_geometry_cache
+
+    craft = libertad2()
+    first = load_geometry(craft, 7110e3, 0.3)
+    assert load_geometry(libertad2(eps_u=0.7, alpha_u=0.9), 7110e3, 0.3) is first    # optics are not in the key
+    clear_geometry_cache()
+    fresh = load_geometry(craft, 7110e3, 0.3)
+    assert fresh is not first
+    for name in ("breakpoints", "solar", "albedo_cosine", "albedo_sine", "earth_ir"):
+        assert np.array_equal(getattr(fresh, name), getattr(first, name))
+    # Each thing the geometry depends on makes a new entry.
+    others = [load_geometry(craft, 7000e3, 0.3), load_geometry(craft, 7110e3, 0.31),
+              load_geometry(craft, 7110e3, 0.3, albedo_samples=129),
+              load_geometry(craft, 7110e3, 0.3, environment=Environment.hot()),
+              load_geometry(cubesat(units=(1, 1, 2)), 7110e3, 0.3)]
+    assert len({id(g) for g in others + [fresh]}) == 6 and len(_GEOMETRIES) == 6
+    with pytest.raises(ValueError):                     # kept arrays cannot be changed in place
+        fresh.solar[0, 0, 0] = 1.0
+    assert craft.areas.flags.writeable                  # the spacecraft's own arrays are untouched

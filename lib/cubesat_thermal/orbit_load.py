@@ -37,8 +37,15 @@ the Sun. Q_tot(ν) is held as an :class:`OrbitHeatLoad`:
 
 The optics-free part of all this, a :class:`LoadGeometry` (per face, W per unit α or
 ε), is what the β sweeps compute once per β and reuse for every surface finish.
+:func:`load_geometry` also keeps the last :data:`GEOMETRY_CACHE_SIZE` nadir-pointing
+geometries it built, keyed by everything they depend on (face areas and normals,
+radius, β, albedo samples, environment), so a second sweep with another finish on the
+same orbit, as an explorer's ε_u slider asks for, skips the geometry (about nine
+tenths of a sweep's time) and only solves. The arrays of a kept geometry are read-only;
+:func:`clear_geometry_cache` forgets them all.
 """
 
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,12 +57,18 @@ from .fluxes import face_normals_local, load_factors
 from .orbit import CircularOrbit, check_radius, check_single_beta, eclipse_half_arc, in_eclipse, sun_direction_local
 from .spacecraft import check_spacecraft
 
-__all__ = ["ALBEDO_SAMPLES", "LoadGeometry", "OrbitHeatLoad", "check_albedo_samples", "load_breakpoints",
+__all__ = ["ALBEDO_SAMPLES", "GEOMETRY_CACHE_SIZE", "LoadGeometry", "clear_geometry_cache", "OrbitHeatLoad",
+           "check_albedo_samples", "load_breakpoints",
            "load_geometry", "orbit_heat_load", "solar_mean"]
 
 #: Uniform anomalies at which the albedo load is sampled for its trigonometric
 #: interpolant (odd, so the interpolant has no Nyquist term), for every solver.
 ALBEDO_SAMPLES = 65
+
+#: How many nadir-pointing :class:`LoadGeometry` :func:`load_geometry` keeps (a few kB each).
+GEOMETRY_CACHE_SIZE = 1024
+
+_GEOMETRIES = OrderedDict()
 
 _MERGE = 1e-12          # breakpoints closer than this (rad) are one
 
@@ -334,6 +347,27 @@ def load_geometry(spacecraft, radius, beta, albedo_samples=ALBEDO_SAMPLES, envir
 
         if not is_nadir(attitude):
             return attitude_load_geometry(spacecraft, radius, beta, albedo_samples, environment, attitude)
+    key = (spacecraft.areas.tobytes(), spacecraft.normals.tobytes(), radius, beta, albedo_samples, environment)
+    kept = _GEOMETRIES.get(key)
+    if kept is not None:
+        _GEOMETRIES.move_to_end(key)
+        return kept
+    geometry = _nadir_geometry(spacecraft, radius, beta, albedo_samples, environment)
+    for value in vars(geometry).values():
+        if isinstance(value, np.ndarray):
+            value.flags.writeable = False
+    _GEOMETRIES[key] = geometry
+    if len(_GEOMETRIES) > GEOMETRY_CACHE_SIZE:
+        _GEOMETRIES.popitem(last=False)
+    return geometry
+
+
+def clear_geometry_cache():
+    """Forget the geometries :func:`load_geometry` has kept."""
+    _GEOMETRIES.clear()
+
+
+def _nadir_geometry(spacecraft, radius, beta, albedo_samples, environment):
     solar_constant = environment.solar_irradiance
     normals = face_normals_local(spacecraft)
     points = _breakpoints(normals, radius, beta)
@@ -349,7 +383,7 @@ def load_geometry(spacecraft, radius, beta, albedo_samples=ALBEDO_SAMPLES, envir
     cosine[0] *= 0.5
     sine = -2.0 * spectrum.imag
     sine[0] = 0.0
-    return LoadGeometry(radius, beta, spacecraft.areas, spacecraft.normals, points, solar,
+    return LoadGeometry(radius, beta, spacecraft.areas.copy(), spacecraft.normals.copy(), points, solar,
                         cosine.T.copy(), sine.T.copy(), earth_ir)
 
 

@@ -25,7 +25,7 @@ from .. import constants as k
 from ..orbit import CircularOrbit
 from ..spacecraft import operating_range
 from ..units import celsius
-from .live import LiveFigure, set_band
+from .live import LiveFigure, rounded_limits, set_band
 from .style import PALETTE, new_figure, style_axes
 
 __all__ = ["extremes_vs_beta_figure", "yearly_extremes_figure", "draw_extremes_vs_beta", "draw_yearly_extremes",
@@ -203,19 +203,19 @@ class ExtremesLive(LiveFigure):
         self.worst_day, = right.plot([], [], **marks)
         left.set_title("the paper's Fig 16: extremes against $\\beta$\n(grey: the $|\\beta|$ of this mission)",
                        fontsize=9)
-        self.right_title = right.set_title("the paper's Fig 17, from 0000-00-00\nharvest dissipated as made, cold sky",
-                                           fontsize=9)
-        extremes_legend(right, ["this choice (ε_u = 0.00, α_u = 0.00)", "the paper's case"], ["-", ":"], band,
-                        outside=True)
-        self.choice = right.get_legend().get_texts()[2]
+        self.right_title = right.set_title("the paper's Fig 17 from 0000-00-00, $\\varepsilon_u$ = 0.00, "
+                                           "$\\alpha_u$ = 0.00\nharvest dissipated as made, cold sky", fontsize=9)
+        extremes_legend(right, ["this choice (in the title)", "the paper's case"], ["-", ":"], band, outside=True)
         self._reference_range = [celsius(np.min(reference.t_min)), celsius(np.max(reference.t_max))]
+        self.animate(self.span, self.beta_max, self.beta_min, self.xi, self.year_max, self.year_min,
+                     self.worst_beta, self.worst_day, self.right_title)
 
     def update(self, sweep, year, radius, worst, beta_range, launch, label, case=""):
         """``sweep`` (TemperatureExtremes, K against β rad) and ``year`` (YearlyExtremes) of
         the current choice on an orbit of ``radius`` m; ``worst`` ((day, |β| rad, T K) of
         the coldest and the warmest day); ``beta_range`` (|β| min, max, rad); ``launch``
-        a datetime; ``label`` the legend's name of the current choice; ``case`` a short
-        description of its internal power and environment, added to the title."""
+        a datetime; ``label`` names the current choice (its finish) and ``case`` its
+        internal power and environment, both in the title of Fig 17."""
         left, right = self.axes
         beta_deg = np.degrees(sweep.beta)
         self.beta_max.set_data(beta_deg, celsius(sweep.t_max))
@@ -229,8 +229,6 @@ class ExtremesLive(LiveFigure):
         right.set_xlim(year.days[0], year.days[-1])
         low = min(celsius(np.min(sweep.t_min)), self._reference_range[0], -5.0)
         high = max(celsius(np.max(sweep.t_max)), self._reference_range[1], 65.0)
-        pad = 0.05 * (high - low)
         for ax in self.axes:
-            ax.set_ylim(low - pad, high + pad)
-        self.right_title.set_text(f"the paper's Fig 17, from {launch:%Y-%m-%d}" + (f"\n{case}" if case else "\n"))
-        self.choice.set_text(label)
+            ax.set_ylim(*rounded_limits(low, high, 10.0, pad=0.05))
+        self.right_title.set_text(f"the paper's Fig 17 from {launch:%Y-%m-%d}, {label}\n{case}")

@@ -24,7 +24,7 @@ import numpy as np
 
 from .. import constants as k
 from ..units import celsius, minutes
-from .live import LiveFigure, set_band
+from .live import LiveFigure, rounded_limits, set_band
 from .style import (
     ECLIPSE_COLOR,
     PALETTE,
@@ -256,7 +256,7 @@ class FourierLive(LiveFigure):
         top, bottom = self.axes
         self.bands = [ax.axvspan(170, 190, color=ECLIPSE_COLOR, lw=0, zorder=0, label="eclipse") for ax in self.axes]
         self.q_exact, = top.plot([], [], color=EXACT_COLOR, lw=1.8, label=r"$Q_{tot}$")
-        self.q_partial, = top.plot([], [], color=PARTIAL_COLOR, lw=1.5, ls="--", label=r"$Q_{N}$")
+        self.q_partial, = top.plot([], [], color=PARTIAL_COLOR, lw=1.5, ls="--", label=r"$Q_N$ ($N$ modes)")
         self.t_exact, = bottom.plot([], [], color=EXACT_COLOR, lw=1.8, label=r"$T$ (Eq 1)")
         self.t_partial, = bottom.plot([], [], color=PARTIAL_COLOR, lw=1.5, ls="--", label=r"$T_N$ (linear, Eqs 35–39)")
         self.t0 = bottom.axhline(0.0, color=PARTIAL_COLOR, lw=0.8, ls=":", label=r"$T_0$")
@@ -270,6 +270,11 @@ class FourierLive(LiveFigure):
                                               lambda m: m / self._minutes_per_degree)).set_xlabel("time t (min)")
         top.set_title("N = 00: max $|Q_N - Q_{tot}|$ = 00.00 W, eclipse 000.0° to 000.0°", pad=16)
         bottom.set_title(r"max $|T_N - T|$ = 00.00 K, $\varepsilon_u$ = 0.00, $\beta$ = −00°, 0000 km")
+        self.animate(*self.bands, self.q_exact, self.q_partial, self.t_exact, self.t_partial, self.t0,
+                     top.title, bottom.title)
+
+    def static_state(self):
+        return (self._minutes_per_degree,)                    # the minutes axis on top
 
     def update(self, curve, true_anomaly, q_partial, temperature, t_partial, t0, n_modes, period, eclipse,
                top_title, bottom_title):
@@ -285,13 +290,9 @@ class FourierLive(LiveFigure):
         self.t0.set_ydata([celsius(t0)] * 2)
         for band in self.bands:
             set_band(band, *((None, None) if eclipse is None else np.degrees(eclipse)))
-        self.legends[0].get_texts()[2].set_text(rf"$Q_{{{n_modes}}}$")
-        self.legends[1].get_texts()[2].set_text(rf"$T_{{{n_modes}}}$ (linear, Eqs 35–39)")
-        for ax, values in ((self.axes[0], (curve[1], q_partial)), (self.axes[1], (celsius(temperature),
-                                                                                  celsius(t_partial)))):
-            low, high = min(np.min(v) for v in values), max(np.max(v) for v in values)
-            pad = 0.06 * max(high - low, 1.0)
-            ax.set_ylim(low - pad, high + pad)
+        for ax, values, unit in ((self.axes[0], (curve[1], q_partial), 5.0),
+                                 (self.axes[1], (celsius(temperature), celsius(t_partial)), 5.0)):
+            ax.set_ylim(*rounded_limits(min(np.min(v) for v in values), max(np.max(v) for v in values), unit))
         self._minutes_per_degree = minutes(period) / 360.0
-        self.axes[0].set_title(top_title, pad=16)
-        self.axes[1].set_title(bottom_title)
+        self.axes[0].title.set_text(top_title)       # set_title would reset the place the first
+        self.axes[1].title.set_text(bottom_title)    # layout gave it (above the minutes axis)

@@ -11,6 +11,17 @@ constrained layout, then freezes that layout, so that later frames are drawn onc
 without a layout pass or a tight bounding box (a title or a tick label that grows later
 is drawn where the first layout left room for it).
 
+Most of a frame's drawing is its static part: axes, ticks, labels, legends, reference
+curves (about nine tenths of the time, mostly text). A subclass names the artists its
+``update`` moves with :meth:`~LiveFigure.animate`; :meth:`~LiveFigure.png` then draws
+the rest once, keeps that picture, and on later frames draws only the named artists
+over it (matplotlib's blitting). The kept picture is drawn again whenever an axis's
+limits or anything not named changes (a text, a line's data, a patch's outline, the
+number of artists), so a title, a legend entry or a rescaled axis is never stale, and an
+artist left unnamed only costs a full draw when it moves. Animated artists are drawn
+above the static ones, in their own z-order. Outside :meth:`~LiveFigure.png` nothing is
+animated, so the same figure saved or displayed by other means is drawn whole.
+
 >>> import numpy as np
 >>> from cubesat_thermal.plots.live import LiveFigure
 >>> class Sine(LiveFigure):
@@ -36,10 +47,14 @@ import io
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
+from matplotlib.text import Text
+from PIL import Image
 
 from .style import style_axes
 
-__all__ = ["LIVE_DPI", "LiveFigure", "RedrawLive", "redraw", "set_band"]
+__all__ = ["LIVE_DPI", "LiveFigure", "RedrawLive", "redraw", "rounded_limits", "set_band"]
 
 #: Pixels per inch of an explorer's figure: modest, so a frame renders and travels fast.
 LIVE_DPI = 88
@@ -59,6 +74,37 @@ class LiveFigure:
         self.axes = axes.ravel()
         self.ax = self.axes[0]
         self._laid_out = False
+        self._animated = []
+        self._background = None
+        self._background_key = None
+
+    def animate(self, *artists):
+        """Name artists that ``update`` changes: each frame draws them over the kept static
+        picture (see the module docstring). Returns the first artist."""
+        self._animated.extend(a for a in artists if a not in self._animated)
+        self._animated.sort(key=lambda a: a.get_zorder())
+        return artists[0] if artists else None
+
+    def _static_key(self):
+        """What the kept static picture depends on, beyond the artists named by
+        :meth:`animate`: every axis's limits and number of artists; the identity,
+        visibility and string of every other text artist (titles, labels, legends, tick
+        labels, annotations); the data of every other line, the outline of every other
+        patch and the paths and offsets of every other collection. So an artist left out
+        of :meth:`animate` costs a full draw when it moves, never a stale picture."""
+        animated = set(map(id, self._animated))
+        limits = tuple((ax.get_xlim(), ax.get_ylim(), len(ax.get_children())) for ax in self.figure.axes)
+        texts = tuple((id(t), t.get_visible(), t.get_text(), t.get_position()) for t in self.figure.findobj(Text)
+                      if id(t) not in animated)
+        shapes = tuple(_fingerprint(a) for ax in self.figure.axes for group in (ax.lines, ax.patches, ax.collections)
+                       for a in group if id(a) not in animated)
+        return limits, texts, shapes, self.static_state()
+
+    def static_state(self):
+        """Anything else the static picture depends on that the key above does not see (a
+        subclass's override: e.g. the scale of a secondary axis whose tick labels are set
+        only when drawn). Compared between frames; () by default."""
+        return ()
 
     def update(self, *args, **kwargs):
         raise NotImplementedError
@@ -70,13 +116,38 @@ class LiveFigure:
         self._laid_out = False
 
     def png(self):
-        """The figure as PNG bytes at its dpi: one draw (plus one layout pass the first time)."""
+        """The figure as PNG bytes at its dpi: one draw (plus one layout pass the first
+        time), or, with artists named by :meth:`animate`, those artists drawn over the kept
+        static picture."""
+        canvas = self.figure.canvas
         if not self._laid_out:
-            self.figure.canvas.draw()
+            canvas.draw()
             self.figure.set_layout_engine("none")
             self._laid_out = True
+            self._background = None
+        if not self._animated:
+            canvas.draw()
+        else:
+            for artist in self._animated:
+                artist.set_animated(True)
+            try:
+                key = self._static_key()
+                if self._background is None or key != self._background_key:
+                    canvas.draw()                              # everything but the animated artists
+                    self._background = canvas.copy_from_bbox(self.figure.bbox)
+                    self._background_key = key
+                else:
+                    canvas.restore_region(self._background)
+                for artist in self._animated:
+                    if artist.get_visible():
+                        self.figure.draw_artist(artist)
+            finally:
+                for artist in self._animated:
+                    artist.set_animated(False)
+        width, height = canvas.get_width_height()
+        image = Image.frombuffer("RGBA", (width, height), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
         buffer = io.BytesIO()
-        self.figure.canvas.print_png(buffer)
+        image.convert("RGB").save(buffer, "png", compress_level=3)
         return buffer.getvalue()
 
     @property
@@ -92,6 +163,38 @@ def redraw(ax, draw, *args, **kwargs):
     ax.cla()
     style_axes(ax)
     return draw(ax, *args, **kwargs)
+
+
+def _fingerprint(artist):
+    """A cheap summary of what a line, patch or collection shows: its data or outline
+    and its fill colour (a line's colour and style are set once)."""
+    if not artist.get_visible():
+        return id(artist), False
+    if isinstance(artist, Line2D):
+        data = artist.get_xydata()
+    elif isinstance(artist, Patch):
+        data = artist.get_path().vertices @ artist.get_patch_transform().get_matrix()[:2, :2].T
+        data = np.concatenate([data.ravel(), artist.get_patch_transform().get_matrix()[:2, 2],
+                               np.asarray(artist.get_facecolor(), dtype=float)])
+    else:                                                   # a collection
+        paths = artist.get_paths()
+        data = np.concatenate([np.asarray(artist.get_offsets(), dtype=float).ravel()]
+                              + [p.vertices.ravel() for p in paths[:64]] + [np.array([len(paths)], float),
+                                 np.asarray(artist.get_facecolor(), dtype=float).ravel()])
+    return id(artist), True, hash(np.ascontiguousarray(data, dtype=float).tobytes())
+
+
+def rounded_limits(low, high, unit, pad=0.06):
+    """Axis limits around data from ``low`` to ``high``: widened by ``pad`` of the span
+    (of at least one ``unit``) on each side, then out to whole multiples of ``unit``, so
+    that a small change of the data leaves the axis where it was (a steady picture, and
+    a kept static picture, see :class:`LiveFigure`).
+
+    >>> rounded_limits(12.3, 47.9, 5.0)
+    (10.0, 55.0)
+    """
+    margin = pad * max(high - low, unit)
+    return (float(np.floor((low - margin) / unit) * unit), float(np.ceil((high + margin) / unit) * unit))
 
 
 def set_band(patch, start, stop):

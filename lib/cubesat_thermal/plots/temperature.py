@@ -19,7 +19,7 @@ import numpy as np
 
 from ..tables import split_labels
 from ..units import celsius, minutes
-from .live import LiveFigure, set_band
+from .live import LiveFigure, rounded_limits, set_band
 from .style import (
     ECLIPSE_COLOR,
     PALETTE,
@@ -223,16 +223,18 @@ class TransientLive(LiveFigure):
         self.periods = int(periods)
         self.bands = [ax.axvspan(n, n + 0.1, color=ECLIPSE_COLOR, lw=0, zorder=0, label="eclipse" if n == 0 else None)
                       for n in range(self.periods)]
-        self.transient, = ax.plot([], [], color=PALETTE["red"], lw=1.8, label="transient")
+        self.transient, = ax.plot([], [], color=PALETTE["red"], lw=1.8, label="transient from T(0)")
         self.periodic, = ax.plot([], [], color=PERIODIC_COLOR, lw=1.2, ls="--", label="periodic solution")
         self.mean = ax.axhline(0.0, color="0.4", lw=0.9, ls=":", label="$T_0$")
         ax.set_xlim(0.0, self.periods)
         ax.set_ylabel("T (°C)")
         kelvin_axis(ax)
         self.legend = ax.legend(loc="upper left", bbox_to_anchor=(1.13, 1.0), fontsize=8)
-        self.update_labels = {text.get_text(): text for text in self.legend.get_texts()}
         ax.set_xlabel(r"time $t/P$ (orbital periods, $P$ = 000.0 min)")
         ax.set_title(r"C = 0000.0 J/K, $\varepsilon_u$ = 0.00, $\beta$ = −00°, 0000 km")
+        self.t0_label = ax.text(0.99, 0.02, "", transform=ax.transAxes, ha="right", va="bottom", fontsize=8,
+                                bbox=dict(fc="white", ec="none", alpha=0.8, pad=1.5))
+        self.animate(*self.bands, self.transient, self.periodic, self.mean, ax.title, self.t0_label)
 
     def update(self, times, period, transient, periodic, t0, t_initial, eclipse, title):
         """``times`` s, ``period`` s, ``transient`` and ``periodic`` K on ``times``, ``t0`` K,
@@ -244,11 +246,9 @@ class TransientLive(LiveFigure):
         for n, band in enumerate(self.bands):
             set_band(band, *((None, None) if eclipse is None else (n + eclipse[0] / (2 * np.pi),
                                                                    n + eclipse[1] / (2 * np.pi))))
-        self.update_labels["transient"].set_text(f"transient from T(0) = {t_initial:.0f} K")
-        self.update_labels["$T_0$"].set_text(f"$T_0$ = {t0:.1f} K")
+        self.t0_label.set_text(f"T(0) = {t_initial:.0f} K, $T_0$ = {t0:.1f} K")
         low = celsius(min(np.min(transient), np.min(periodic), t0))
         high = celsius(max(np.max(transient), np.max(periodic), t0))
-        pad = 0.06 * max(high - low, 1.0)
-        self.ax.set_ylim(low - pad, high + pad)
+        self.ax.set_ylim(*rounded_limits(low, high, 10.0))
         self.ax.set_xlabel(rf"time $t/P$ (orbital periods, $P$ = {minutes(period):.1f} min)")
-        self.ax.set_title(title)
+        self.ax.title.set_text(title)

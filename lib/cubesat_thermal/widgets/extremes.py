@@ -314,5 +314,5 @@ class ExtremesExplorer(Explorer):
         front = state["spacecraft"].face("front")
         self.live.update(state["sweep"], year, state["orbit"].radius, worst,
                          (state["beta_abs_min"], state["beta_abs_max"]), state["launch"],
-                         rf"this choice ($\varepsilon_u$ = {front.emissivity:g}, $\alpha_u$ = {front.absorptivity:g})",
+                         rf"$\varepsilon_u$ = {front.emissivity:g}, $\alpha_u$ = {front.absorptivity:g}",
                          CASE_TITLES[state["power"]] + f", {state['environment_name']} sky")

@@ -1,0 +1,104 @@
+"""The explorers' figures drawn by blitting (the static picture kept, the moving artists
+drawn over it) show what a whole redraw shows, frame after frame."""
+
+import io
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import cubesat_thermal.widgets as w
+from cubesat_thermal.plots.live import LiveFigure
+
+#: (explorer, [(control, value), ...]): moves that keep the axes (the kept picture is
+#: reused) and moves that rescale them or change a text (it is drawn again).
+MOVES = {
+    "TemperatureExplorer": [("t_initial", 321.0), ("t_initial", 322.0), ("eps_u", 0.4), ("beta", 80.0),
+                            ("altitude", 900.0)],
+    "FourierExplorer": [("n_modes", 4), ("n_modes", 5), ("beta", 75.0), ("altitude", 1400.0)],
+    "ExtremesExplorer": [("eps_u", 0.06), ("eps_u", 0.07), ("raan", 120.0), ("launch_day", 200),
+                         ("power", "harvested")],
+}
+
+
+def _pixels(png):
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=int)
+
+
+def _whole(live):
+    """The same figure drawn whole, with no artist animated."""
+    animated, live._animated = live._animated, []
+    try:
+        return live.png()
+    finally:
+        live._animated = animated
+
+
+@pytest.mark.parametrize("name", sorted(MOVES))
+def test_blitted_frames_match_whole_redraws(name):
+    explorer = getattr(w, name)()
+    live = explorer.live
+    assert live._animated, "this figure names no animated artist"
+    reused = 0
+    for control, value in MOVES[name]:
+        before = live._background
+        explorer.step(**{control: value})
+        reused += live._background is before
+        blitted, whole = _pixels(explorer.png), _pixels(_whole(live))
+        assert blitted.shape == whole.shape
+        differ = np.any(np.abs(blitted - whole) > 40, axis=-1)
+        # Only where a moving artist crosses a static one drawn above it can the two differ.
+        assert differ.mean() < 0.003, (control, value, differ.mean())
+    assert reused >= 1, "no frame reused the kept static picture"
+
+
+def test_static_key_sees_a_text_and_the_limits_changing():
+    class Two(LiveFigure):
+        def __init__(self):
+            super().__init__((3.0, 2.0))
+            self.line, = self.ax.plot([0, 1], [0, 1])
+            self.label = self.ax.set_xlabel("one")
+            self.animate(self.line)
+
+        def update(self, y):
+            self.line.set_ydata([0, y])
+
+    live = Two()
+    live.png()
+    kept = live._background
+    live.update(0.5)
+    live.png()
+    assert live._background is kept                         # only the animated line moved
+    live.label.set_text("two")
+    live.png()
+    assert live._background is not kept                     # a text changed: drawn again
+    kept = live._background
+    live.ax.set_ylim(0, 3)
+    live.png()
+    assert live._background is not kept                     # the limits changed: drawn again
+    assert not live.line.get_animated()                     # outside png nothing is animated
+
+
+def test_an_artist_left_out_of_animate_is_never_stale():
+    class Two(LiveFigure):
+        def __init__(self):
+            super().__init__((3.0, 2.0))
+            self.ax.set_ylim(0, 2)
+            self.moving, = self.ax.plot([0, 1], [0, 1])
+            self.forgotten, = self.ax.plot([0, 1], [1, 1])
+            self.band = self.ax.axvspan(0.2, 0.4)
+            self.animate(self.moving)
+
+    live = Two()
+    live.png()
+    kept = live._background
+    live.moving.set_ydata([0, 1.5])
+    live.png()
+    assert live._background is kept
+    live.forgotten.set_ydata([0.5, 0.5])
+    live.png()
+    assert live._background is not kept
+    kept = live._background
+    live.band.set_x(0.5)
+    live.png()
+    assert live._background is not kept
