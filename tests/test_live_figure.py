@@ -13,6 +13,7 @@ from cubesat_thermal.plots.live import LiveFigure
 #: (explorer, [(control, value), ...]): moves that keep the axes (the kept picture is
 #: reused) and moves that rescale them or change a text (it is drawn again).
 MOVES = {
+    "OpticsExplorer": [("cell_coverage", 70.0), ("eps_u", 0.3), ("alpha_u", 0.8)],
     "TemperatureExplorer": [("t_initial", 321.0), ("t_initial", 322.0), ("eps_u", 0.4), ("beta", 80.0),
                             ("altitude", 900.0)],
     "FourierExplorer": [("n_modes", 4), ("n_modes", 5), ("beta", 75.0), ("altitude", 1400.0)],
@@ -23,6 +24,19 @@ MOVES = {
 
 def _pixels(png):
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=int)
+
+
+def _differ(a, b, threshold=40):
+    """Pixels of ``a`` that match no pixel of ``b`` within one pixel (so that an edge
+    snapped one pixel apart by the two ways of drawing does not count)."""
+    padded = np.pad(b, ((1, 1), (1, 1), (0, 0)), mode="edge")
+    height, width = a.shape[:2]
+    best = np.full(a.shape[:2], np.inf)
+    for dy in range(3):
+        for dx in range(3):
+            shifted = padded[dy:dy + height, dx:dx + width]
+            best = np.minimum(best, np.max(np.abs(a - shifted), axis=-1))
+    return best > threshold
 
 
 def _whole(live):
@@ -46,9 +60,9 @@ def test_blitted_frames_match_whole_redraws(name):
         reused += live._background is before
         blitted, whole = _pixels(explorer.png), _pixels(_whole(live))
         assert blitted.shape == whole.shape
-        differ = np.any(np.abs(blitted - whole) > 40, axis=-1)
+        differ = _differ(blitted, whole)
         # Only where a moving artist crosses a static one drawn above it can the two differ.
-        assert differ.mean() < 0.003, (control, value, differ.mean())
+        assert differ.mean() < 0.002, (control, value, differ.mean())
     assert reused >= 1, "no frame reused the kept static picture"
 
 

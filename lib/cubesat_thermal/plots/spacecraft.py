@@ -6,9 +6,10 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from .. import constants as k
 from ..spacecraft import FACE_NAMES
+from .live import LiveFigure
 from .style import FACE_COLORS
 
-__all__ = ["spacecraft_figure", "draw_face_optics"]
+__all__ = ["spacecraft_figure", "OpticsLive"]
 
 # Plot axes (X, Y, Z) = (e3, −e2, e1): the long axis runs left to right, the top up.
 _TO_PLOT = np.array([[0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]])
@@ -99,17 +100,34 @@ def spacecraft_figure(spacecraft, views=((24, -55), (-24, 125))):
 assert tuple(FACE_NAMES) == tuple(FACE_COLORS)
 
 
-def draw_face_optics(axes, spacecraft):
-    """α_i and ε_i face by face as paired bars on ``axes[0]`` (hatched: ε), coloured by
-    face (the chapter 00 explorer). Returns the axes."""
-    ax = axes[0]
-    x = np.arange(len(spacecraft.faces))
-    colors = [FACE_COLORS[name] for name in spacecraft.face_names]
-    ax.bar(x - 0.2, spacecraft.absorptivity, 0.4, color=colors, edgecolor="k", label="absorptivity α")
-    ax.bar(x + 0.2, spacecraft.emissivity, 0.4, color=colors, edgecolor="k", hatch="//", alpha=0.6,
-           label="emissivity ε")
-    ax.set_xticks(x, [f"{i} {n}" for i, n in enumerate(spacecraft.face_names, start=1)])
-    ax.set_ylim(0, 1)
-    ax.set_ylabel("α, ε (dimensionless)")
-    ax.legend(loc="upper left")
-    return axes
+class OpticsLive(LiveFigure):
+    """The explorer's figure of chapter 00, built once and updated: α_i and ε_i face by
+    face as paired bars (hatched: ε), coloured by face, with the finish in the title."""
+
+    def __init__(self, face_names):
+        super().__init__((7.4, 2.8))
+        ax = self.ax
+        x = np.arange(len(face_names))
+        colors = [FACE_COLORS[name] for name in face_names]
+        zeros = np.zeros(len(face_names))
+        self.alpha = ax.bar(x - 0.2, zeros, 0.4, color=colors, edgecolor="k", zorder=2,
+                            label="absorptivity α")
+        self.eps = ax.bar(x + 0.2, zeros, 0.4, color=colors, edgecolor="k", hatch="//", alpha=0.6, zorder=2,
+                          label="emissivity ε")
+        ax.set_xticks(x, [f"{i} {n}" for i, n in enumerate(face_names, start=1)])
+        ax.set_ylim(0, 1)
+        ax.set_ylabel("α, ε (dimensionless)")
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)       # clear of any bar
+        ax.set_title(r"cell coverage $f_c$ = 100.0 %: $\alpha_{avg}$ = 0.000, $\varepsilon_{avg}$ = 0.000",
+                     fontsize=9)
+        self.animate(*self.alpha, *self.eps, ax.title)
+
+    def update(self, spacecraft, cell_fraction, alpha_avg, eps_avg):
+        """Bars of ``spacecraft``'s α and ε per face; the title gives the cell coverage
+        ``cell_fraction`` (0 to 1) and the cell faces' ``alpha_avg``, ``eps_avg``."""
+        for bar, value in zip(self.alpha, spacecraft.absorptivity):
+            bar.set_height(value)
+        for bar, value in zip(self.eps, spacecraft.emissivity):
+            bar.set_height(value)
+        self.ax.title.set_text(rf"cell coverage $f_c$ = {100 * cell_fraction:.1f} %: "
+                               rf"$\alpha_{{avg}}$ = {alpha_avg:.3f}, $\varepsilon_{{avg}}$ = {eps_avg:.3f}")

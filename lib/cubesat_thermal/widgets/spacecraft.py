@@ -3,8 +3,7 @@
 import html
 
 from .. import constants as k
-from ..plots.live import RedrawLive
-from ..plots.spacecraft import draw_face_optics
+from ..plots.spacecraft import OpticsLive
 from ..spacecraft import libertad2
 from ..units import celsius
 from .base import Explorer, slider
@@ -37,6 +36,7 @@ class OpticsExplorer(Explorer):
         cells = [f.has_cells for f in spacecraft.faces]
         return {
             "spacecraft": spacecraft,
+            "cell_fraction": cell_coverage / 100.0,
             "alpha_avg": float(spacecraft.absorptivity[cells][0]),
             "eps_avg": float(spacecraft.emissivity[cells][0]),
             "a_eff": float(spacecraft.a_eff),
@@ -49,7 +49,7 @@ class OpticsExplorer(Explorer):
                 f"T0 = {state['t0']:.1f} K ({celsius(state['t0']):.1f} °C) {html.escape('at β = 0')}")
 
     def figure(self, state):
-        return RedrawLive((6.4, 2.8), draw_face_optics)
+        return OpticsLive(state["spacecraft"].face_names)
 
     def draw(self, state):
-        self.live.update(state["spacecraft"])
+        self.live.update(state["spacecraft"], state["cell_fraction"], state["alpha_avg"], state["eps_avg"])
