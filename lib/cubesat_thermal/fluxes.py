@@ -23,6 +23,8 @@ from .orbit import LOCAL_FROM_BODY, check_radius, check_single_beta, in_eclipse,
 from .spacecraft import check_spacecraft
 from .viewfactors import albedo_view_factor, earth_ir_view_factor
 
+__all__ = ["HeatLoads", "LoadFactors", "face_normals_local", "face_tilts", "heat_loads", "load_factors"]
+
 
 @dataclass(frozen=True)
 class HeatLoads:

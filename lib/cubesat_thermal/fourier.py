@@ -44,6 +44,9 @@ from . import constants as k
 from ._validation import real_array, scalar
 from .constants import TWO_PI
 
+__all__ = ["QUADRATURE_NODES", "QUADRATURE_PANELS", "FourierSeries", "LinearResponse", "fourier_coefficients",
+           "jensen_gap", "linear_response"]
+
 #: Gauss–Legendre nodes per panel, and the least number of panels per orbit, of the
 #: quadrature used when the load is given as a callable.
 QUADRATURE_NODES = 16

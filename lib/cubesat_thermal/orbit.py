@@ -21,6 +21,11 @@ from . import constants as k
 from ._validation import angles_1d, in_range, scalar
 from .sun import MEAN_LONGITUDE_RATE
 
+__all__ = ["LOCAL_FROM_BODY", "SUN_SYNCHRONOUS_RATE", "CircularOrbit", "check_beta", "check_betas", "check_ltan",
+           "check_radius", "check_single_beta", "eclipse_arc", "eclipse_half_angle_cosine", "eclipse_half_arc",
+           "in_eclipse", "ltan_of", "mission_orbit", "orbit_normal", "orbit_summary", "raan_from_ltan",
+           "sun_direction_local", "sun_synchronous_inclination"]
+
 #: Body axes (e1, e2, e3) to local frame (x along-track, y orbit normal, z zenith)
 #: for velocity-nadir attitude: the columns are e1, e2, e3 in local coordinates.
 LOCAL_FROM_BODY = np.array([

@@ -27,6 +27,10 @@ from .orbit import CircularOrbit, orbit_normal
 from .spacecraft import Spacecraft, operating_range
 from .sun import JULIAN_DATE_MAX, JULIAN_DATE_MIN, julian_date, solar_vector, sun_right_ascension_declination
 
+__all__ = ["YearlyExtremes", "beta_angle", "beta_contributions", "beta_grid", "beta_year_summary", "bracketing_grid",
+           "check_days", "check_grid_step", "days_where", "eclipse_free_spans", "sweep_at_beta", "verdict_rows",
+           "yearly_extremes"]
+
 
 def beta_angle(days, orbit, launch):
     """β angle, rad in [−π/2, π/2], from sin β = ŝ · l̂ (Eq 41), at ``days`` after launch.

@@ -22,6 +22,10 @@ import numpy as np
 from . import constants as k
 from ._validation import in_range, optical, real_array, scalar
 
+__all__ = ["CELL_FACES", "FACE_ALIASES", "FACE_NAMES", "UNIT", "UNITS_RANGE", "VOLUME_RANGE", "Face", "Spacecraft",
+           "average_absorptivity", "average_emissivity", "check_spacecraft", "cubesat", "effective_area",
+           "electric_fraction", "face_name", "libertad2", "operating_range"]
+
 #: Face order of the paper (index i = 1..6 in Fig 1 and Table 2).
 FACE_NAMES = ("front", "bottom", "left", "top", "right", "rear")
 

@@ -37,6 +37,12 @@ import numpy as np
 from ._validation import _shown, real_array, scalar
 from .constants import SOLAR_CONSTANT, TWO_PI
 
+__all__ = ["EARTH_ORBIT_ECCENTRICITY", "J2000", "JULIAN_DATE_MAX", "JULIAN_DATE_MIN", "MEAN_ANOMALY_AT_EPOCH",
+           "MEAN_ANOMALY_RATE", "MEAN_LONGITUDE_AT_EPOCH", "MEAN_LONGITUDE_RATE", "OBLIQUITY", "check_julian_date",
+           "earth_sun_distance", "ecliptic_to_equatorial", "environment_on", "equinoxes_and_solstices", "julian_date",
+           "solar_irradiance", "solar_vector", "sun_ecliptic_longitude", "sun_mean_anomaly", "sun_mean_longitude",
+           "sun_right_ascension_declination"]
+
 # --- Appendix A, Table A1 (Fitzpatrick 2010), and Eq A1-A2 (Vallado 1997) ---------------
 
 #: Reference epoch t'_ep of the mean elements: J2000.0, 2000-01-01 12:00, Julian date.

@@ -65,6 +65,10 @@ from .power import (
 )
 from .spacecraft import Spacecraft, check_spacecraft
 
+__all__ = ["ABSOLUTE_TOLERANCE", "MAX_SWEEP_STEPS", "RELATIVE_TOLERANCE", "PeriodicTemperature", "TemperatureExtremes",
+           "equilibrium_temperature", "extremes_vs_beta", "linear_time_constant", "mean_temperature",
+           "periodic_temperature", "time_constant", "transient_temperature"]
+
 #: The paper's ode45 tolerances (relative, absolute in K), used by the transient solve.
 RELATIVE_TOLERANCE = 1e-6
 ABSOLUTE_TOLERANCE = 1e-4

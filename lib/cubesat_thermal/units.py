@@ -10,6 +10,8 @@ import numpy as np
 
 from .constants import EARTH_RADIUS, SECONDS_PER_DAY, ZERO_CELSIUS
 
+__all__ = ["altitude_km", "celsius", "degrees_per_day", "kelvin", "minutes", "radius_from_altitude_km", "wrap_degrees"]
+
 
 def celsius(kelvin_value):
     """K → °C."""

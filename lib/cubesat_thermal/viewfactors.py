@@ -27,6 +27,8 @@ from . import constants as k
 from ._validation import in_range, unit_vectors
 from .orbit import check_radius
 
+__all__ = ["ALBEDO_NODES", "albedo_view_factor", "earth_ir_view_factor", "ir_regime_edges"]
+
 #: Gauss-Legendre nodes per θ sub-interval of the albedo quadrature.
 ALBEDO_NODES = 8
 _X, _W = np.polynomial.legendre.leggauss(ALBEDO_NODES)
