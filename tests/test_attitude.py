@@ -171,3 +171,17 @@ def test_bad_attitudes():
 def test_default_sun_face_has_the_most_cells():
     assert Attitude("sun").sun_face_of(SAT) == "top"
     assert Attitude("sun").sun_face_of(ct.libertad2()) == "top"
+
+
+@pytest.mark.parametrize("attitude, beta", [("sun:top", 0.0), ("sun:front", 0.5), ("tumbling", 0.5)])
+def test_transient_settles_on_the_periodic_solution_in_every_attitude(attitude, beta):
+    """The paper's split-interval RK45 march, in an attitude whose faces turn relative to
+    nadir (so the Earth IR varies along the orbit), lands after 12 orbits on the periodic
+    collocation of the same attitude, to the march's own tolerance (rtol 1e-6: 0.02 K)."""
+    craft, radius = ct.libertad2(), ct.ORBIT_RADIUS
+    periodic = ct.periodic_temperature(craft, radius, beta, attitude=attitude)
+    period = periodic.period
+    times = np.linspace(12 * period, 13 * period, 97)
+    _, marched = ct.transient_temperature(craft, radius, beta, times[-1], periodic.t0, times=times,
+                                          attitude=attitude)
+    assert np.abs(marched - periodic.temperature_at(times - 12 * period)).max() < 0.03

@@ -171,7 +171,7 @@ def time_constant(spacecraft, radius, beta=0.0, heat_capacity=k.HEAT_CAPACITY, *
 # ------------------------------------------------------------------ transient (Eq 1)
 
 def transient_temperature(spacecraft, radius, beta, t_end, t_initial, heat_capacity=k.HEAT_CAPACITY, *,
-                          times=None, environment=PAPER, internal_power=0.0):
+                          times=None, environment=PAPER, internal_power=0.0, attitude="nadir"):
     """T(t) from Eq 1, C dT/dt = −σ A_eff T⁴ + Q_tot(t), from T(0) = ``t_initial`` (K)
     to ``t_end`` (s), integrated the way the paper did (Figs 8, 15).
 
@@ -189,8 +189,10 @@ def transient_temperature(spacecraft, radius, beta, t_end, t_initial, heat_capac
     C in J/K (921.6, one kilogram of aluminium); ``environment`` an
     :class:`~cubesat_thermal.environment.Environment` (default the paper's);
     ``internal_power`` P, W, added to the right side of Eq 1: a number, ``"harvested"``,
-    ``"harvested_mean"`` or a callable P(ν) (:mod:`~cubesat_thermal.power`). Returns
-    ``(times, temperatures)`` in s
+    ``"harvested_mean"`` or a callable P(ν) (:mod:`~cubesat_thermal.power`);
+    ``attitude`` "nadir" (the paper's, default), "sun" or "tumbling"
+    (:mod:`~cubesat_thermal.attitude`: for faces turning relative to nadir the Earth-IR
+    load varies along the orbit too). Returns ``(times, temperatures)`` in s
     and K: the solver's steps (each split point once), or, if ``times`` (s, in
     [0, t_end]) is given, the solution there from each segment's RK45 dense output
     (the same steps: asking for output does not change the solution).
@@ -208,12 +210,14 @@ def transient_temperature(spacecraft, radius, beta, t_end, t_initial, heat_capac
             raise ValueError(f"times must be a non-empty 1-D array of times in [0, t_end] = [0, {t_end:g}] s, "
                              f"got {got}")
     power = check_internal_power(internal_power, allow_callable=True)
-    geometry = load_geometry(spacecraft, radius, beta, ALBEDO_SAMPLES, environment)
+    geometry = load_geometry(spacecraft, radius, beta, ALBEDO_SAMPLES, check_environment(environment), attitude)
     load, extra = load_with_internal_power(geometry, spacecraft, power)
     omega, period = load.mean_motion, load.period
     sigma_area = k.STEFAN_BOLTZMANN * load.effective_area
     harmonics = np.arange(len(load.albedo_cosine))
     alb_c, alb_s = load.albedo_cosine, load.albedo_sine
+    if load.earth_ir_cosine is not None:                  # faces turning relative to nadir
+        alb_c, alb_s = alb_c + load.earth_ir_cosine, alb_s + load.earth_ir_sine
     steady = load.earth_ir
 
     def rate(t, y, c0, c1, c2):
