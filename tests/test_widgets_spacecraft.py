@@ -58,3 +58,18 @@ def test_draws_a_figure():
     explorer = OpticsExplorer(draw=True)
     fig = explorer.live.figure
     assert len(fig.axes) == 1 and np.allclose(fig.axes[0].get_ylim(), (0, 1))
+
+
+def test_the_orbit_moves_t0_as_the_library_says(explorer):
+    """β and altitude change T0 (Eq 28) exactly as mean_temperature does on that orbit;
+    past ξ the eclipse is gone and the satellite is warmer."""
+    t0 = explorer.state["t0"]
+    explorer.controls["beta"].value = 70.0                   # past ξ: no eclipse
+    warm = explorer.state["t0"]
+    assert warm == pytest.approx(ct.mean_temperature(ct.libertad2(), ct.units.radius_from_altitude_km(732.0),
+                                                     np.radians(70.0)), rel=1e-12)
+    assert warm > t0 + 10 and "β = 70°" in explorer.message.value
+    explorer.controls["beta"].value = 0.0
+    explorer.controls["altitude"].value = 1500.0
+    assert explorer.state["t0"] == pytest.approx(ct.mean_temperature(ct.libertad2(), 6378e3 + 1500e3, 0.0),
+                                                 rel=1e-9)
