@@ -1,7 +1,9 @@
 """One slider step of every explorer, in process: compute alone, then the whole step
 (compute, readout, updating the one figure's artists and encoding its PNG) through the
 public ``Explorer.step``; the note gives the draw + encode share and the PNG size.
-Budget: 60 ms per step (the ray tracer excepted), so that the browser's round trip
+Each step flips the control between two values and clears what the explorer keeps from
+earlier positions (``clear_cache``), so it costs what a first visit to a value costs
+(the library's orbit geometries stay kept, as they do in class). Budget: 60 ms per step (the ray tracer excepted), so that the browser's round trip
 lands within 100-250 ms."""
 
 import cubesat_thermal.widgets as w
@@ -9,6 +11,7 @@ import cubesat_thermal.widgets as w
 #: (explorer, control, two values it flips between).
 MOVES = [
     ("OpticsExplorer", "cell_coverage", 60.0, 90.0),
+    ("OpticsExplorer", "beta", 10.0, 70.0),
     ("OrbitExplorer", "altitude", 500.0, 900.0),
     ("SolarExplorer", "alpha_u", 0.3, 0.6),
     ("EarthIRExplorer", "altitude_km", 500.0, 900.0),
@@ -22,6 +25,8 @@ MOVES = [
     ("RayTracingExplorer", "true_anomaly", 60.0, 90.0),
     ("InsulationExplorer", "component_heat_capacity", 400.0, 500.0),
     ("RealSunExplorer", "eps_u", 0.05, 0.1),
+    ("OwnCubeSatExplorer", "alpha_u", 0.4, 0.6),
+    ("ExtremesExplorer", "eps_u", 0.06, 0.08),
 ]
 
 
@@ -31,6 +36,8 @@ def _flipper(explorer, name, first, second, whole):
 
     def run():
         flip.reverse()
+        if hasattr(explorer, "clear_cache"):            # each step as a first visit to its value
+            explorer.clear_cache()
         if whole:
             return explorer.step(**{name: flip[0]})
         values[name] = flip[0]
