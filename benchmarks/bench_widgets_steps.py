@@ -3,8 +3,8 @@
 public ``Explorer.step``; the note gives the draw + encode share and the PNG size.
 Each step flips the control between two values and clears what the explorer keeps from
 earlier positions (``clear_cache``), so it costs what a first visit to a value costs
-(the library's orbit geometries stay kept, as they do in class). Budget: 60 ms per step (the ray tracer excepted), so that the browser's round trip
-lands within 100-250 ms."""
+(the library's orbit geometries stay kept, as they do in class). Budget: 40 ms per step
+(the ray tracer excepted), so that the browser's round trip lands within 100-250 ms."""
 
 import cubesat_thermal.widgets as w
 
@@ -52,8 +52,8 @@ def cases():
         if cls == "RayTracingExplorer":
             explorer.step(quantity="albedo")
         compute_name = f"{cls}: {name}, compute"
-        yield (compute_name, _flipper(explorer, name, first, second, False), "budget 60 ms with the drawing")
+        yield (compute_name, _flipper(explorer, name, first, second, False), "budget 40 ms with the drawing")
         explorer.step(**{name: first})
         size = len(explorer.png) / 1e3
         yield (f"{cls}: {name}, step (compute + draw + PNG)", _flipper(explorer, name, first, second, True),
-               f"budget 60 ms; PNG {size:.0f} kB")
+               f"budget 40 ms; PNG {size:.0f} kB")
