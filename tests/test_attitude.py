@@ -162,10 +162,32 @@ def test_bad_attitudes():
         Attitude("tumbling", "+X")
     with pytest.raises(ValueError, match="attitude must be one of"):
         ct.heat_loads(SAT, RADIUS, 0.0, [0.0], attitude=3)
+
+
+@pytest.mark.parametrize("craft, attitude", [
+    (ct.libertad2(), "sun:left"),                                       # a Sun-pointing side face
+    (ct.cubesat((1, 1, 3), cells={"left": 0.9}, absorptivity=0.3, emissivity=0.8), "nadir"),   # unequal sides
+])
+def test_a_year_of_a_box_with_unequal_sides_reads_the_sweep_at_signed_beta(craft, attitude):
+    """When the loads differ at +β and −β, the year is read off a sweep over [−π/2, π/2]
+    at β(t) itself: each day's extremes are those of the periodic solution solved at
+    that day's β, to the interpolation of the 0.5° grid, and +β and −β days differ."""
     from datetime import datetime
+
     orbit = ct.CircularOrbit(RADIUS, np.radians(51.6))
-    with pytest.raises(ValueError, match="Sun-pointing left or right face"):
-        ct.yearly_extremes(SAT, orbit, datetime(2026, 1, 1), [0.0, 1.0], attitude="sun:left")
+    days = np.linspace(0.0, 120.0, 241)
+    year = ct.yearly_extremes(craft, orbit, datetime(2026, 1, 1), days, attitude=attitude)
+    assert year.beta.min() < -0.3 and year.beta.max() > 0.3             # the ISS orbit visits both signs
+    xi = orbit.eclipse_half_angle
+    picks = [i for i in (0, 37, 90, 150, 200, 240) if abs(abs(year.beta[i]) - xi) > np.radians(2.0)]
+    assert np.min(year.beta[picks]) < -0.3 and np.max(year.beta[picks]) > 0.3
+    for i in picks:          # away from ξ, where the 0.5° grid cannot follow the cusp
+        direct = ct.periodic_temperature(craft, RADIUS, float(year.beta[i]), attitude=attitude)
+        assert year.t_min[i] == pytest.approx(direct.t_min, abs=0.05)
+        assert year.t_max[i] == pytest.approx(direct.t_max, abs=0.05)
+    plus = ct.periodic_temperature(craft, RADIUS, 0.4, attitude=attitude)
+    minus = ct.periodic_temperature(craft, RADIUS, -0.4, attitude=attitude)
+    assert abs(plus.t_max - minus.t_max) > 0.5                         # why |β| would not do
 
 
 def test_default_sun_face_has_the_most_cells():

@@ -72,11 +72,25 @@ def test_single_spacecraft_shapes():
 def test_bad_input():
     with pytest.raises(ValueError, match="days"):
         ct.yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, [-1.0])
+
+
+def test_unequal_sides_are_read_at_signed_beta_also_under_the_real_sun():
+    """A box whose left face is darker: the year is read at β itself, and with the real
+    Sun the three-irradiance reading does the same (checked against direct solves at a
+    day's β and I_s)."""
     lopsided = ct.Spacecraft(tuple(
         ct.Face(f.name, f.normal, f.area, 0.9 if f.name == "left" else f.absorptivity, f.emissivity, f.has_cells)
         for f in ct.libertad2().faces))
-    with pytest.raises(ValueError, match="left and right"):
-        ct.yearly_extremes(lopsided, ORBIT, LAUNCH, [0.0])
+    orbit = ct.CircularOrbit(ORBIT.radius, inclination=np.radians(51.6))      # visits both signs of β
+    days = np.arange(0.0, 60.0, 2.0)
+    year = ct.yearly_extremes(lopsided, orbit, LAUNCH, days, environment=sun.environment_on)
+    assert year.beta.min() < -0.2 and year.beta.max() > 0.2 and year.sweep[0].beta.min() < 0.0
+    picks = [i for i in range(len(days)) if abs(abs(year.beta[i]) - orbit.eclipse_half_angle) > np.radians(2.0)]
+    for i in picks[::6]:
+        sky = sun.environment_on(ct.julian_date(LAUNCH) + days[i])
+        direct = ct.periodic_temperature(lopsided, orbit.radius, float(year.beta[i]), environment=sky)
+        assert year.t_max[i] == pytest.approx(direct.t_max, abs=0.05)
+        assert year.t_min[i] == pytest.approx(direct.t_min, abs=0.05)
 
 
 # ------------------------------------------------------------- the year in numbers

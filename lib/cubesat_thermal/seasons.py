@@ -138,26 +138,27 @@ def check_days(days):
     return days
 
 
-def sweep_at_beta(grid, values, beta):
+def sweep_at_beta(grid, values, beta, signed=False):
     """A β sweep read along a mission: ``values`` (..., n_grid), tabulated at the β of
     ``grid`` (rad, increasing, in [0, π/2], e.g. :func:`beta_grid`), at |``beta``| (rad,
     any shape) by linear interpolation. Returns shape (...) + shape of ``beta``, in the
     unit of ``values``. |β| is enough for a box whose left and right faces share their
-    optics: it sees the same loads at ±β."""
+    optics: it sees the same loads at ±β. With ``signed`` the grid spans [−π/2, π/2]
+    and is read at β itself (a box whose two sides differ)."""
     grid = np.asarray(grid, dtype=float)
     values = np.asarray(values, dtype=float)
     if values.ndim == 0 or values.shape[-1] != grid.shape[-1]:
         raise ValueError(f"values must have {grid.shape[-1]} entries (one per grid point) on its last axis, "
                          f"got shape {values.shape}")
-    at = np.abs(np.asarray(beta, dtype=float))
+    at = np.asarray(beta, dtype=float) if signed else np.abs(np.asarray(beta, dtype=float))
     read = np.array([np.interp(at, grid, row) for row in values.reshape(-1, values.shape[-1])])
     return read.reshape(values.shape[:-1] + at.shape)
 
 
-def bracketing_grid(grid, beta):
+def bracketing_grid(grid, beta, signed=False):
     """The points of ``grid`` (rad, increasing) that bracket the |``beta``| visited (rad,
-    non-empty): the only ones :func:`sweep_at_beta` reads."""
-    at = np.abs(np.asarray(beta, dtype=float))
+    non-empty), or β itself with ``signed``: the only ones :func:`sweep_at_beta` reads."""
+    at = np.asarray(beta, dtype=float) if signed else np.abs(np.asarray(beta, dtype=float))
     low = max(np.searchsorted(grid, at.min(), side="right") - 1, 0)
     high = min(np.searchsorted(grid, at.max(), side="left") + 1, len(grid))
     return grid[low:high]
@@ -172,7 +173,9 @@ def yearly_extremes(spacecraft, orbit, launch, days, heat_capacity=k.HEAT_CAPACI
     for that day's β. The extremes are swept once over a β grid (:func:`beta_grid`:
     every 0.5°, with ξ included) by :func:`~cubesat_thermal.thermal.extremes_vs_beta`
     and read at |β(t)| by linear interpolation, not solved day by day. |β| is enough
-    because a box with identical left and right faces sees the same loads at ±β.
+    because a box with identical left and right faces sees the same loads at ±β; when
+    the two sides differ (their optics, or a Sun-pointing left or right face), the grid
+    is mirrored to [−π/2, π/2], swept at twice the cost, and read at β(t) itself.
 
     ``spacecraft`` a Spacecraft or a sequence differing only in surface optics;
     ``orbit`` a CircularOrbit (its raan is Ω₀ at launch); ``launch`` a UTC datetime;
@@ -196,8 +199,7 @@ def yearly_extremes(spacecraft, orbit, launch, days, heat_capacity=k.HEAT_CAPACI
     ``"harvested"`` (as made) (:mod:`~cubesat_thermal.power`).
 
     ``attitude`` "nadir" (the paper's, default), "sun" or "tumbling"
-    (:mod:`~cubesat_thermal.attitude`); a Sun-pointing left or right face is refused,
-    its loads differ at ±β.
+    (:mod:`~cubesat_thermal.attitude`).
     """
     from .power import check_internal_power
     from .thermal import extremes_vs_beta
@@ -213,33 +215,30 @@ def yearly_extremes(spacecraft, orbit, launch, days, heat_capacity=k.HEAT_CAPACI
     for i, craft in enumerate(crafts):
         if not isinstance(craft, Spacecraft):
             raise ValueError(f"spacecraft[{i}] must be a Spacecraft (see libertad2()), got {type(craft).__name__}")
-    asymmetric = [sc for sc in crafts if not np.allclose(sc.face("left").absorptivity, sc.face("right").absorptivity)
-                  or not np.allclose(sc.face("left").emissivity, sc.face("right").emissivity)]
-    if asymmetric:
-        raise ValueError("yearly_extremes reads the sweep at |beta|, so the left and right faces must have the same "
-                         "optics")
+    signed = any(not np.allclose(sc.face("left").absorptivity, sc.face("right").absorptivity)
+                 or not np.allclose(sc.face("left").emissivity, sc.face("right").emissivity) for sc in crafts)
     if not (isinstance(attitude, str) and attitude == "nadir"):
         from .attitude import check_attitude
 
-        if not check_attitude(attitude).same_at_opposite_beta():
-            raise ValueError("yearly_extremes reads the sweep at |beta|: a Sun-pointing left or right face sees "
-                             "different loads at +beta and -beta; point another face at the Sun")
+        signed = signed or not check_attitude(attitude).same_at_opposite_beta()
     grid = beta_grid(orbit.radius, check_grid_step(beta_step, "beta_step"))
+    if signed:                                             # the two sides differ: read at β itself
+        grid = np.concatenate([-grid[:0:-1], grid])
     if callable(environment) and not isinstance(environment, Environment):
         return _yearly_with_irradiance(spacecraft, orbit, launch, days, heat_capacity, grid, beta, environment,
-                                       internal_power, attitude)
+                                       internal_power, attitude, signed)
     environment = check_environment(environment)
     sweep = extremes_vs_beta(spacecraft, orbit.radius, grid, heat_capacity, environment=environment,
                              internal_power=internal_power, attitude=attitude)
-    t_min = sweep_at_beta(grid, np.atleast_2d(sweep.t_min), beta)
-    t_max = sweep_at_beta(grid, np.atleast_2d(sweep.t_max), beta)
+    t_min = sweep_at_beta(grid, np.atleast_2d(sweep.t_min), beta, signed)
+    t_max = sweep_at_beta(grid, np.atleast_2d(sweep.t_max), beta, signed)
     if isinstance(spacecraft, Spacecraft):
         t_min, t_max = t_min[0], t_max[0]
     return YearlyExtremes(days=days, beta=beta, t_min=t_min, t_max=t_max, sweep=sweep)
 
 
 def _yearly_with_irradiance(spacecraft, orbit, launch, days, heat_capacity, grid, beta, environment_of,
-                            internal_power, attitude="nadir"):
+                            internal_power, attitude="nadir", signed=False):
     """:func:`yearly_extremes` with the environment ``environment_of(julian date)`` of
     each day, whose solar irradiance alone may change."""
     from .thermal import extremes_vs_beta
@@ -252,14 +251,14 @@ def _yearly_with_irradiance(spacecraft, orbit, launch, days, heat_capacity, grid
                          "its albedo and earth_ir must be the same every day")
     irradiance = np.array([e.solar_irradiance for e in daily])
     nodes = np.unique([irradiance.min(), 0.5 * (irradiance.min() + irradiance.max()), irradiance.max()])
-    grid = bracketing_grid(grid, beta)          # the rest would never be read
+    grid = bracketing_grid(grid, beta, signed)          # the rest would never be read
     sweeps = tuple(extremes_vs_beta(spacecraft, orbit.radius, grid, heat_capacity,
                                     environment=first.with_(solar_irradiance=float(node)),
                                     internal_power=internal_power, attitude=attitude)
                    for node in nodes)
 
     def read(values):                                    # (nodes, S, n_grid) -> (nodes, S, n_days)
-        return np.stack([sweep_at_beta(grid, np.atleast_2d(v), beta) for v in values])
+        return np.stack([sweep_at_beta(grid, np.atleast_2d(v), beta, signed) for v in values])
 
     t_min, t_max = read([sw.t_min for sw in sweeps]), read([sw.t_max for sw in sweeps])
     # Lagrange weights of the nodes at each day's I_s (one node: weight 1).
