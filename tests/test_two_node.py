@@ -201,6 +201,35 @@ def test_messages_and_the_remaining_checks():
         two_node_year(SC, ORBIT, LAUNCH, DAYS).extremes(HALF, 0.0, 0.02, 0.003)
 
 
+@pytest.mark.parametrize("attitude", ["sun:top", "tumbling"])
+def test_strong_coupling_is_the_single_node_in_other_attitudes_too(attitude):
+    """Faces turning relative to nadir: the two nodes, tightly coupled, are the single
+    node of the same attitude with the total heat capacity."""
+    beta = np.radians(30.0)
+    single = ct.periodic_temperature(SC, R, beta, 2 * HALF, attitude=attitude)
+    nadir = ct.periodic_temperature(SC, R, beta, 2 * HALF)
+    two = solve(beta, conductance=1e3, radiative_coupling=0.0, attitude=attitude)
+    assert max(abs(single.t_min - nadir.t_min), abs(single.t_max - nadir.t_max)) > 3.0     # it matters here
+    assert two.component_t_max == pytest.approx(single.t_max, abs=0.02)
+    assert two.component_t_min == pytest.approx(single.t_min, abs=0.02)
+    sweep = two_node_extremes_vs_beta(SC, R, [beta], HALF, HALF, 1e3, 0.0, attitude=attitude)
+    assert sweep.component_t_max[0] == pytest.approx(two.component_t_max, abs=1e-9)
+
+
+def test_a_year_with_a_sun_pointing_side_face_reads_the_sweep_at_signed_beta():
+    """sun:left on an orbit visiting both signs of β: each day is the direct two-node
+    solve at that day's β (away from ξ, where the grid cannot follow the cusp)."""
+    orbit = ct.CircularOrbit(6798e3, inclination=np.radians(51.6))
+    days = np.arange(0.0, 100.0, 2.0)
+    year = two_node_yearly_extremes(SC, orbit, LAUNCH, days, HALF, HALF, **MLI, attitude="sun:left")
+    assert year.beta.min() < -0.3 and year.beta.max() > 0.3
+    picks = [i for i in range(len(days)) if abs(abs(year.beta[i]) - orbit.eclipse_half_angle) > np.radians(2.0)]
+    for i in picks[::10]:
+        direct = two_node_periodic(SC, orbit.radius, float(year.beta[i]), HALF, HALF, **MLI, attitude="sun:left")
+        assert year.component_t_max[i] == pytest.approx(direct.component_t_max, abs=0.05)
+        assert year.shell_t_min[i] == pytest.approx(direct.shell_t_min, abs=0.05)
+
+
 # ------------------------------------------------------------------ the explorer
 
 def insulation_explorer(**values):

@@ -370,7 +370,7 @@ def _check_common(spacecraft, radius, parameters, environment, steps):
 
 def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_heat_capacity, conductance,
                       radiative_coupling, *, steps=PERIODIC_STEPS, environment=PAPER, heat_load=None,
-                      internal_power=0.0):
+                      internal_power=0.0, attitude="nadir"):
     """The periodic temperatures of the shell and of the components over one orbit.
 
     ``spacecraft`` a :class:`~cubesat_thermal.spacecraft.Spacecraft` (its faces make the
@@ -382,9 +382,11 @@ def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_h
     :class:`~cubesat_thermal.environment.Environment` (default the paper's);
     ``internal_power`` P, W, dissipated in the components: a number ≥ 0,
     ``"harvested"``, ``"harvested_mean"`` or a callable P(ν)
-    (:mod:`~cubesat_thermal.power`). ``heat_load`` may pass the
+    (:mod:`~cubesat_thermal.power`); ``attitude`` "nadir" (the paper's, default), "sun"
+    or "tumbling" (:mod:`~cubesat_thermal.attitude`). ``heat_load`` may pass the
     :func:`~cubesat_thermal.orbit_load.orbit_heat_load` of this spacecraft, radius and β
-    (and environment) to reuse (the explorer does; it is checked against them). Returns a
+    (and environment and attitude) to reuse (the explorer does; it is checked against
+    them). Returns a
     :class:`TwoNodeTemperature` (K, s, W). With G → ∞ both temperatures tend to
     :func:`~cubesat_thermal.thermal.periodic_temperature` with C = C_s + C_c.
     """
@@ -395,7 +397,7 @@ def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_h
     power = check_internal_power(internal_power, allow_callable=True)
     geometry = None
     if heat_load is None or power.kind in (HARVESTED, HARVESTED_MEAN):
-        geometry = load_geometry(spacecraft, radius, beta, ALBEDO_SAMPLES, environment)
+        geometry = load_geometry(spacecraft, radius, beta, ALBEDO_SAMPLES, environment, attitude)
     if heat_load is None:
         heat_load = geometry.load(spacecraft)
     (heat_load,) = _check_loads([heat_load], spacecraft, radius, [beta], "heat_load")
@@ -447,7 +449,7 @@ def _sweep(loads, betas, effective_area, parameters, steps, powers=None):
 
 def two_node_extremes_vs_beta(spacecraft, radius, betas, shell_heat_capacity, component_heat_capacity, conductance,
                               radiative_coupling, *, steps=PERIODIC_STEPS, environment=PAPER,
-                              heat_loads=None, internal_power=0.0):
+                              heat_loads=None, internal_power=0.0, attitude="nadir"):
     """T_min(β) and T_max(β) of the shell and of the components (the two-node Fig 16),
     K, all β solved at once by the collocation of :func:`two_node_periodic`.
 
@@ -462,7 +464,7 @@ def two_node_extremes_vs_beta(spacecraft, radius, betas, shell_heat_capacity, co
         environment, steps)
     betas = check_betas(betas)
     check_internal_power(internal_power, n_betas=len(betas))
-    geometries = [load_geometry(spacecraft, radius, float(b), ALBEDO_SAMPLES, environment) for b in betas]
+    geometries = [load_geometry(spacecraft, radius, float(b), ALBEDO_SAMPLES, environment, attitude) for b in betas]
     if heat_loads is None:
         heat_loads = [g.load(spacecraft) for g in geometries]
     loads = _check_loads(heat_loads, spacecraft, radius, betas, "heat_loads")
@@ -503,17 +505,19 @@ class TwoNodeYear:
     grid: np.ndarray
     loads: tuple
     powers: tuple = None
+    signed: bool = False
 
     def extremes(self, shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling, *,
                  steps=PERIODIC_STEPS):
         """The :class:`TwoNodeYearlyExtremes` for these capacities and couplings: the sweep
-        over ``grid`` read at |β(t)| by linear interpolation."""
+        over ``grid`` read at |β(t)| (at β(t) itself when ``signed``: a box whose two
+        sides differ) by linear interpolation."""
         parameters = _check_parameters(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
         sweep = _sweep(self.loads, self.grid, self.spacecraft.a_eff, parameters, check_steps(steps),
                        None if self.powers is None else list(self.powers))
 
         def read(values):
-            return sweep_at_beta(self.grid, values, self.beta)
+            return sweep_at_beta(self.grid, values, self.beta, self.signed)
 
         return TwoNodeYearlyExtremes(
             days=self.days, beta=self.beta, component_t_min=read(sweep.component_t_min),
@@ -522,7 +526,7 @@ class TwoNodeYear:
 
 
 def two_node_year(spacecraft, orbit, launch, days, *, beta_step=np.radians(0.5), environment=PAPER,
-                  internal_power=0.0):
+                  internal_power=0.0, attitude="nadir"):
     """Prepare the two-node yearly extremes of ``spacecraft`` on ``orbit`` (a
     CircularOrbit whose raan is Ω₀ at ``launch``, a UTC datetime) at ``days`` since
     launch: β(t) by :func:`~cubesat_thermal.seasons.beta_angle`, the grid of
@@ -530,39 +534,49 @@ def two_node_year(spacecraft, orbit, launch, days, *, beta_step=np.radians(0.5),
     cut to the points that bracket the |β(t)| visited, and the heat load at each, in
     ``environment`` (an :class:`~cubesat_thermal.environment.Environment`, held all
     year), with the components dissipating ``internal_power`` (W: a number ≥ 0,
-    ``"harvested"`` or ``"harvested_mean"``, at each β; :mod:`~cubesat_thermal.power`).
-    Returns a :class:`TwoNodeYear`; call its ``extremes(...)``.
+    ``"harvested"`` or ``"harvested_mean"``, at each β; :mod:`~cubesat_thermal.power`),
+    in ``attitude`` ("nadir", the paper's, "sun" or "tumbling",
+    :mod:`~cubesat_thermal.attitude`). Returns a :class:`TwoNodeYear`; call its
+    ``extremes(...)``.
 
     As for the single node (:func:`~cubesat_thermal.seasons.yearly_extremes`), the
-    orbit is taken to be in its periodic state for each day's β, and the box's left and
-    right faces must share their optics for |β| to be enough."""
+    orbit is taken to be in its periodic state for each day's β, read at |β| when the
+    box's left and right faces share their optics (and no side face points at the
+    Sun), else at β itself from a grid over [−π/2, π/2]."""
     check_spacecraft(spacecraft)
     if not isinstance(orbit, CircularOrbit):
         raise ValueError(f"orbit must be a CircularOrbit, got {orbit!r}")
-    if (not np.isclose(spacecraft.face("left").absorptivity, spacecraft.face("right").absorptivity)
-            or not np.isclose(spacecraft.face("left").emissivity, spacecraft.face("right").emissivity)):
-        raise ValueError("the yearly extremes are read at |beta|, so the left and right faces must have the same "
-                         "optics")
+    signed = (not np.isclose(spacecraft.face("left").absorptivity, spacecraft.face("right").absorptivity)
+              or not np.isclose(spacecraft.face("left").emissivity, spacecraft.face("right").emissivity))
+    if not (isinstance(attitude, str) and attitude == "nadir"):
+        from .attitude import check_attitude
+
+        signed = signed or not check_attitude(attitude).same_at_opposite_beta()
     environment = check_environment(environment)
     check_internal_power(internal_power)
     days = check_days(days)
     beta = beta_angle(days, orbit, launch)
-    grid = bracketing_grid(beta_grid(orbit.radius, check_grid_step(beta_step, "beta_step")), beta)
-    geometries = [load_geometry(spacecraft, orbit.radius, float(b), ALBEDO_SAMPLES, environment) for b in grid]
+    grid = beta_grid(orbit.radius, check_grid_step(beta_step, "beta_step"))
+    if signed:
+        grid = np.concatenate([-grid[:0:-1], grid])
+    grid = bracketing_grid(grid, beta, signed)
+    geometries = [load_geometry(spacecraft, orbit.radius, float(b), ALBEDO_SAMPLES, environment, attitude)
+                  for b in grid]
     loads = tuple(g.load(spacecraft) for g in geometries)
     powers = _internal_powers(internal_power, geometries, spacecraft, allow_callable=False)
     return TwoNodeYear(spacecraft=spacecraft, radius=orbit.radius, days=days, beta=beta, grid=grid, loads=loads,
-                       powers=None if powers is None else tuple(powers))
+                       powers=None if powers is None else tuple(powers), signed=signed)
 
 
 def two_node_yearly_extremes(spacecraft, orbit, launch, days, shell_heat_capacity, component_heat_capacity,
                              conductance, radiative_coupling, *, beta_step=np.radians(0.5),
-                             environment=PAPER, steps=PERIODIC_STEPS, internal_power=0.0):
+                             environment=PAPER, steps=PERIODIC_STEPS, internal_power=0.0, attitude="nadir"):
     """The yearly extremes of the components (and of the shell) in the two-node model,
-    K: a β sweep read at |β(t)|, as :func:`~cubesat_thermal.seasons.yearly_extremes`
-    does for the single node. Equivalent to ``two_node_year(...).extremes(...)``;
-    returns :class:`TwoNodeYearlyExtremes`."""
+    K: a β sweep read at |β(t)| (or β(t), see :func:`two_node_year`), as
+    :func:`~cubesat_thermal.seasons.yearly_extremes` does for the single node.
+    Equivalent to ``two_node_year(...).extremes(...)``; returns
+    :class:`TwoNodeYearlyExtremes`."""
     _check_parameters(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
     year = two_node_year(spacecraft, orbit, launch, days, beta_step=beta_step, environment=environment,
-                         internal_power=internal_power)
+                         internal_power=internal_power, attitude=attitude)
     return year.extremes(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling, steps=steps)
