@@ -201,11 +201,11 @@ class ExtremesLive(LiveFigure):
         marks = dict(ls="none", marker="o", ms=5, mfc="white", mec="0.15", mew=1.2, zorder=5)
         self.worst_beta, = left.plot([], [], **marks)
         self.worst_day, = right.plot([], [], **marks)
-        left.set_title("the paper's Fig 16: extremes against $\\beta$\n(grey: the $|\\beta|$ of this mission)",
-                       fontsize=9)
+        left.set_title("the paper's Fig 16: extremes against $\\beta$\n(grey: the $|\\beta|$ of this mission; "
+                       "dotted: $\\beta = \\xi$)", fontsize=9)
         self.right_title = right.set_title("the paper's Fig 17 from 0000-00-00, $\\varepsilon_u$ = 0.00, "
                                            "$\\alpha_u$ = 0.00\nharvest dissipated as made, cold sky", fontsize=9)
-        extremes_legend(right, ["this choice (in the title)", "the paper's case"], ["-", ":"], band, outside=True)
+        extremes_legend(right, ["this choice (see the title)", "the paper's case"], ["-", ":"], band, outside=True)
         self._reference_range = [celsius(np.min(reference.t_min)), celsius(np.max(reference.t_max))]
         self.animate(self.span, self.beta_max, self.beta_min, self.xi, self.year_max, self.year_min,
                      self.worst_beta, self.worst_day, self.right_title)
