@@ -1,6 +1,7 @@
 """The explorers' figures drawn by blitting (the static picture kept, the moving artists
 drawn over it) show what a whole redraw shows, frame after frame."""
 
+import datetime
 import io
 
 import numpy as np
@@ -9,10 +10,18 @@ from PIL import Image
 
 import cubesat_thermal.widgets as w
 from cubesat_thermal.plots.live import LiveFigure
+from cubesat_thermal.power import HARVESTED_MEAN
 
 #: (explorer, [(control, value), ...]): moves that keep the axes (the kept picture is
 #: reused) and moves that rescale them or change a text (it is drawn again).
 MOVES = {
+    "InsulationExplorer": [("conductance", 0.021), ("conductance", 0.022), ("radiative_coupling", 0.004),
+                           ("component_heat_capacity", 470.0), ("conductance", 5.0),
+                           ("internal_power", HARVESTED_MEAN), ("component_heat_capacity", 0.0)],
+    "RealSunExplorer": [("eps_u", 0.06), ("eps_u", 0.07), ("distance", False), ("eps_u", 0.5), ("distance", True),
+                        ("eps_u", 0.0)],
+    "BetaYearExplorer": [("inclination", 98.1), ("raan", 185.0), ("inclination", 51.6), ("altitude", 400.0),
+                         ("raan", 119.5), ("launch", datetime.date(2021, 1, 1)), ("altitude", 0.0)],
     "TemperatureExplorer": [("t_initial", 321.0), ("t_initial", 322.0), ("eps_u", 0.4), ("beta", 80.0),
                             ("altitude", 900.0)],
     "FourierExplorer": [("n_modes", 4), ("n_modes", 5), ("beta", 75.0), ("altitude", 1400.0)],

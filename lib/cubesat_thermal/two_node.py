@@ -247,9 +247,11 @@ def _cubic_extremes(coefficients):
     return cubic_extremes(np.moveaxis(coefficients, -1, -3))
 
 
-def _solve(loads, effective_area, parameters, steps, powers=None):
+def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=None):
     """Collocate every load (one per β) at once, with the components dissipating
-    ``powers`` (see :func:`_stage_arrays`). Returns the step starts and lengths (B, n)
+    ``powers`` (see :func:`_stage_arrays`); ``stage_cache`` (a dict, or None) keeps the
+    stage arrays of these loads and powers per step count, which do not depend on the
+    parameters. Returns the step starts and lengths (B, n)
     rad and s, the step-start temperatures (B, n, 2), the stages (B, n, 3, 2), Q0 (B,),
     T0 (B,) and the orbit-mean internal power (B,), W."""
     c_s, c_c, g, r = parameters
@@ -263,7 +265,12 @@ def _solve(loads, effective_area, parameters, steps, powers=None):
     # At least 8 steps per radiative time constant of the shell alone, C_s/(4σ(A_eff + A_r ε_r)T0³).
     tau = c_s / (4.0 * (sa + sr) * np.min(t0) ** 3)
     steps = refined_steps(steps, period, tau, f"radius {orbit.radius:g} m and shell_heat_capacity {c_s:g} J/K")
-    start, width, q, p = _stage_arrays(loads, steps, powers)
+    if stage_cache is None:
+        start, width, q, p = _stage_arrays(loads, steps, powers)
+    else:
+        if steps not in stage_cache:
+            stage_cache[steps] = _stage_arrays(loads, steps, powers)
+        start, width, q, p = stage_cache[steps]
     h = width / omega
     x, stages = _collocation(h, q, c_s, c_c, g, sr, sa, t0, p=p)
     if powers is not None:                   # the mean the collocation integrates
@@ -435,8 +442,8 @@ class TwoNodeExtremes:
     component_mean: np.ndarray
 
 
-def _sweep(loads, betas, effective_area, parameters, steps, powers=None):
-    _, _, h, x, stages, _, _, _ = _solve(loads, effective_area, parameters, steps, powers)
+def _sweep(loads, betas, effective_area, parameters, steps, powers=None, stage_cache=None):
+    _, _, h, x, stages, _, _, _ = _solve(loads, effective_area, parameters, steps, powers, stage_cache)
     period = loads[0].period
     lows, highs = _cubic_extremes(_cubic_coefficients(x, stages))            # (B, 2)
     lows, highs = lows.T, highs.T
@@ -494,7 +501,7 @@ class TwoNodeYear:
     dissipate at each (``powers``, None for none; see :func:`two_node_year`). The loads
     depend on the surface optics and the orbit but not on the insulation, so
     :meth:`extremes` can be called for many couplings at the cost of the collocation
-    alone."""
+    alone (the loads at the collocation nodes are kept after the first call)."""
 
     spacecraft: Spacecraft
     radius: float
@@ -503,6 +510,7 @@ class TwoNodeYear:
     grid: np.ndarray
     loads: tuple
     powers: tuple = None
+    _stages: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def extremes(self, shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling, *,
                  steps=PERIODIC_STEPS):
@@ -510,7 +518,7 @@ class TwoNodeYear:
         over ``grid`` read at |β(t)| by linear interpolation."""
         parameters = _check_parameters(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
         sweep = _sweep(self.loads, self.grid, self.spacecraft.a_eff, parameters, check_steps(steps),
-                       None if self.powers is None else list(self.powers))
+                       None if self.powers is None else list(self.powers), self._stages)
 
         def read(values):
             return sweep_at_beta(self.grid, values, self.beta)

@@ -25,9 +25,10 @@ from matplotlib.patches import Arc, Circle, Rectangle
 
 from .. import constants as k
 from ..seasons import beta_contributions, beta_year_summary
+from .live import LiveFigure, emptiest_place
 from .style import PALETTE, SOURCE_COLORS, SOURCE_LABELS, SUN_COLOR, WIDE, month_axis, new_figure
 
-__all__ = ["draw_beta_year", "draw_beta_year_panel", "beta_year_figure",
+__all__ = ["draw_beta_year", "BetaYearLive", "beta_year_figure",
            "beta_decomposition_figure", "polar_orbits_figure", "orbit_equivalence_figure"]
 
 BETA_COLOR = PALETTE["ink"]
@@ -41,6 +42,26 @@ REFERENCE_COLOR = "0.55"
 
 def _launch_text(launch):
     return f"{launch:%Y-%m-%d %H:%M} UTC" if isinstance(launch, _dt.datetime) else str(launch)
+
+
+#: The marks of β's extremes: (summary key of the value, of its day, word, colour).
+_MARKS = (("beta_min", "day_min", "min", PALETTE["blue"]), ("beta_max", "day_max", "max", XI_COLOR))
+
+
+def _xi_label(xi):
+    """The legend entry of the eclipse limit ``xi`` (deg)."""
+    return rf"$\xi$ = {xi:.1f}°: no eclipse for |$\beta$| ≥ $\xi$"
+
+
+def _mark_label(word, value, day, days, ylim):
+    """The label of one extreme (``word`` "min" or "max", ``value`` deg on ``day``):
+    its text, offset (points), and alignment. It goes above the max and below the min,
+    unless that leaves the axes (``ylim``), and leans inwards near the ends of ``days``."""
+    span = days[-1] - days[0]
+    height = ylim[1] - ylim[0]
+    above = value < ylim[1] - 0.12 * height if word == "max" else value < ylim[0] + 0.12 * height
+    ha = "left" if day < days[0] + 0.12 * span else "right" if day > days[-1] - 0.12 * span else "center"
+    return f"{word} {value:.1f}° on day {day:.0f}", (0, 9 if above else -9), ha, "bottom" if above else "top"
 
 
 def draw_beta_year(ax, summary, launch, reference=None, ylim=None, marks=True, months=True):
@@ -58,8 +79,7 @@ def draw_beta_year(ax, summary, launch, reference=None, ylim=None, marks=True, m
     for sign in (1, -1):
         edge = sign * xi
         if ylim[0] <= edge <= ylim[1]:
-            ax.axhline(edge, color=XI_COLOR, lw=1.2, ls="--",
-                       label=(rf"$\xi$ = {xi:.1f}°: no eclipse for |$\beta$| ≥ $\xi$" if sign == 1 else None))
+            ax.axhline(edge, color=XI_COLOR, lw=1.2, ls="--", label=_xi_label(xi) if sign == 1 else None)
             ax.axhspan(edge, sign * 90.0, color=FREE_COLOR, lw=0, zorder=0)
     if reference is not None:
         ref_days, ref_beta, ref_label = reference
@@ -69,17 +89,11 @@ def draw_beta_year(ax, summary, launch, reference=None, ylim=None, marks=True, m
         ax.plot(days, np.where(np.abs(beta) >= xi, beta, np.nan), color=XI_COLOR, lw=3.2,
                 label="no eclipse on these days")
     if marks:
-        span = days[-1] - days[0]
-        for key, day_key, word, color in (("beta_min", "day_min", "min", PALETTE["blue"]),
-                                          ("beta_max", "day_max", "max", XI_COLOR)):
+        for key, day_key, word, color in _MARKS:
             value, day = np.degrees(summary[key]), summary[day_key]
-            # The label goes above the max and below the min, unless that leaves the axes.
-            height = ylim[1] - ylim[0]
-            above = value < ylim[1] - 0.12 * height if word == "max" else value < ylim[0] + 0.12 * height
-            ha = "left" if day < days[0] + 0.12 * span else "right" if day > days[-1] - 0.12 * span else "center"
+            text, offset, ha, va = _mark_label(word, value, day, days, ylim)
             ax.plot(day, value, "o", color=color, ms=6, zorder=5, clip_on=False)
-            ax.annotate(f"{word} {value:.1f}° on day {day:.0f}", (day, value), xytext=(0, 9 if above else -9),
-                        textcoords="offset points", ha=ha, va="bottom" if above else "top", fontsize=9)
+            ax.annotate(text, (day, value), xytext=offset, textcoords="offset points", ha=ha, va=va, fontsize=9)
     ax.set_xlim(days[0], days[-1])
     ax.set_ylim(*ylim)
     ax.set_xlabel(f"days since launch ({_launch_text(launch)})")
@@ -251,15 +265,79 @@ def orbit_equivalence_figure(direct, library, shift, title=""):
     return fig
 
 
-def draw_beta_year_panel(axes, summary, launch, orbit, reference=None):
-    """The chapter 09 explorer's panel: β(t) of ``summary`` (see :func:`draw_beta_year`)
-    on ``axes[0]`` from −90° to 90°, titled with ``orbit``'s altitude, inclination and
-    RAAN at launch; ``reference`` (days, β rad, label) dashed."""
-    ax = axes[0]
-    draw_beta_year(ax, summary, launch, reference=reference, ylim=(-90.0, 90.0))
-    ax.set_yticks(np.arange(-90, 91, 30))
-    ax.set_title(rf"$\beta(t)$: altitude {(orbit.radius - k.EARTH_RADIUS) / 1e3:.0f} km, "
-                 rf"i = {np.degrees(orbit.inclination):.1f}°, $\Omega_0$ = {np.degrees(orbit.raan):.1f}°",
-                 fontsize=10)
-    ax.legend(loc="best", fontsize=8)
-    return axes
+#: Where the explorer's legend may go, in order of preference (see
+#: :func:`~cubesat_thermal.plots.live.emptiest_place`).
+_LEGEND_PLACES = (("center right", (0.5, 1.0, 0.38, 0.62)), ("center left", (0.0, 0.5, 0.38, 0.62)),
+                  ("upper right", (0.5, 1.0, 0.7, 0.94)), ("lower right", (0.5, 1.0, 0.06, 0.3)),
+                  ("upper left", (0.0, 0.5, 0.7, 0.94)), ("lower left", (0.0, 0.5, 0.06, 0.3)))
+
+
+class BetaYearLive(LiveFigure):
+    """The chapter 09 explorer's figure, built once (by :func:`draw_beta_year`, from
+    the first ``summary``) and updated: β(t) from −90° to 90°, red where there is no
+    eclipse, the limits ±ξ with their bands, the extremes marked, titled with the
+    orbit's altitude, inclination and RAAN at launch; ``reference`` (days, β rad,
+    label) dashed beneath, drawn once."""
+
+    YLIM = (-90.0, 90.0)
+
+    def __init__(self, summary, launch, reference=None):
+        super().__init__(WIDE)
+        ax = self.ax
+        draw_beta_year(ax, summary, launch, reference=reference, ylim=self.YLIM)
+        ax.set_yticks(np.arange(-90, 91, 30))
+        lines = list(ax.lines)
+        self.xi_lines, self.bands = lines[:2], list(ax.patches)[:2]
+        self.reference = lines[2] if reference is not None else None
+        self.beta = lines[2 + (reference is not None)]
+        if summary["eclipse_free"]:
+            self.free = lines[3 + (reference is not None)]
+        else:
+            self.free, = ax.plot([], [], color=XI_COLOR, lw=3.2, label="no eclipse on these days")
+        self.marks = [line for line in lines if line.get_marker() == "o"]
+        self.labels = list(ax.texts)
+        self.title = ax.set_title(r"$\beta(t)$: altitude 00000 km, i = 000.0°, $\Omega_0$ = 000.0°", fontsize=10)
+        self._launch = self._legend = None
+        self.animate(self.beta, self.free, *self.marks, *self.labels, self.title)
+
+    def update(self, summary, launch, orbit):
+        """β(t) of ``summary`` (:func:`~cubesat_thermal.seasons.beta_year_summary`) for
+        ``orbit`` (a CircularOrbit) launched at ``launch`` (a UTC datetime)."""
+        ax = self.ax
+        days, beta = summary["days"], np.degrees(summary["beta"])
+        xi = np.degrees(summary["xi"])
+        for sign, line, band in zip((1, -1), self.xi_lines, self.bands):
+            line.set_ydata([sign * xi] * 2)
+            band.set_y(min(sign * xi, sign * 90.0))
+            band.set_height(90.0 - xi)
+        self.xi_lines[0].set_label(_xi_label(xi))
+        self.beta.set_data(days, beta)
+        free = bool(summary["eclipse_free"])
+        self.free.set_data(days, np.where(np.abs(beta) >= xi, beta, np.nan) if free else [np.nan] * len(days))
+        for (key, day_key, word, _), mark, label in zip(_MARKS, self.marks, self.labels):
+            value, day = np.degrees(summary[key]), summary[day_key]
+            text, offset, ha, va = _mark_label(word, value, day, days, self.YLIM)
+            mark.set_data([day], [value])
+            label.set_text(text)
+            label.xy = (day, value)
+            label.xyann = offset
+            label.set_horizontalalignment(ha)
+            label.set_verticalalignment(va)
+        ax.set_xlim(days[0], days[-1])
+        if launch != self._launch:
+            ax.set_xlabel(f"days since launch ({_launch_text(launch)})")
+            if isinstance(launch, _dt.datetime):
+                for child in list(ax.child_axes):
+                    child.remove()
+                month_axis(ax, launch, days)
+            self._launch = launch
+        handles = [self.xi_lines[0]] + ([self.reference] if self.reference is not None else []) + [self.beta]
+        handles += [self.free] if free else []
+        legend = (tuple(h.get_label() for h in handles), emptiest_place(ax, [self.beta], _LEGEND_PLACES))
+        if legend != self._legend:                 # a new legend: the static picture is drawn again
+            ax.legend(handles=handles, loc=legend[1], fontsize=8)
+            self._legend = legend
+        self.title.set_text(rf"$\beta(t)$: altitude {(orbit.radius - k.EARTH_RADIUS) / 1e3:.0f} km, "
+                            rf"i = {np.degrees(orbit.inclination):.1f}°, $\Omega_0$ = {np.degrees(orbit.raan):.1f}°")
+
+

@@ -30,9 +30,10 @@ from ..sun import earth_sun_distance, julian_date, solar_irradiance
 from ..units import celsius
 from ..viewfactors import albedo_view_factor, earth_ir_view_factor
 from .extremes import BAND_COLOR, BRANCH_COLORS, EMISSIVITY_LINESTYLES
+from .live import LiveFigure, emptiest_place, rounded_limits
 from .style import ECLIPSE_COLOR, PALETTE, WIDE, degree_axis, month_axis, new_figure
 
-__all__ = ["draw_ray_tracing_panels", "draw_insulation_panels", "draw_real_sun_panel",
+__all__ = ["draw_ray_tracing_panels", "InsulationLive", "RealSunLive",
            "draw_mc_convergence", "mc_convergence_figure", "mc_albedo_figure", "t0_error_figure",
            "draw_two_node_orbit", "two_node_orbit_figure", "two_node_year_figure", "solar_irradiance_figure",
            "real_sun_extremes_figure", "COUPLING_COLORS"]
@@ -331,49 +332,122 @@ def draw_ray_tracing_panels(axes, counts, running, exact):
     return axes
 
 
-def draw_insulation_panels(axes, orbit, single, year, single_year, eclipse=None, band=None):
-    """The insulation explorer's three panels: the shell and the components over one
-    orbit (``orbit`` a TwoNodeTemperature, ``single`` the single node's
-    PeriodicTemperature, ``eclipse`` (start, stop) deg; :func:`draw_two_node_orbit`) on
-    ``axes[0]`` and ``axes[1]``, and the components' yearly extremes (``year`` a
-    TwoNodeYearlyExtremes) beside the single node's (``single_year``) on ``axes[2]``,
-    over the acceptable ``band`` (K, Table 1's by default)."""
-    draw_two_node_orbit(axes[:2], [("two nodes", orbit)], single, eclipse)
-    axes[0].set_title("shell", fontsize=10)
-    axes[1].set_title("components", fontsize=10)
-    low, high = (celsius(t) for t in (operating_range() if band is None else band))
-    ax = axes[2]
-    ax.axhspan(low, high, color=BAND_COLOR, alpha=0.12, lw=0)
-    ax.plot(single_year.days, celsius(single_year.t_max), color="0.4", ls="--", lw=1.0, label="single node")
-    ax.plot(single_year.days, celsius(single_year.t_min), color="0.4", ls="--", lw=1.0)
-    ax.plot(year.days, celsius(year.component_t_max), color=BRANCH_COLORS["t_max"], lw=1.6,
-            label=r"components $T_{max}$")
-    ax.plot(year.days, celsius(year.component_t_min), color=BRANCH_COLORS["t_min"], lw=1.6,
-            label=r"components $T_{min}$")
-    ax.set_xlim(year.days[0], year.days[-1])
-    ax.set_xlabel("time since deployment (days)")
-    ax.set_ylabel("temperature (°C)")
-    ax.set_title("the mission year", fontsize=10)
-    ax.legend(fontsize=7)
-    return axes
+class InsulationLive(LiveFigure):
+    """The insulation explorer's figure, built once and updated: the shell
+    (``axes[0]``) and the components (``axes[1]``, same y axis) over one orbit, two
+    nodes (ink) beside the single node (red, dashed), the eclipse (``eclipse`` (start,
+    stop) deg, or None) shaded; and the components' yearly extremes (``axes[2]``) beside
+    the single node's (grey, dashed) over ``days``, Table 1's acceptable ``band`` (K, by
+    default) shaded. The y axes snap to 5 K (:func:`~cubesat_thermal.plots.live.rounded_limits`)."""
+
+    def __init__(self, days, eclipse=None, band=None):
+        super().__init__((11.0, 3.6), ncols=3)
+        shell, components, year = self.axes
+        components.sharey(shell)
+        self.orbit_lines, self.single_lines = [], []
+        for ax in (shell, components):
+            if eclipse is not None:
+                ax.axvspan(*eclipse, color=ECLIPSE_COLOR, lw=0, zorder=0)
+            line, = ax.plot([], [], color=COUPLING_COLORS[0], lw=1.6, label="two nodes")
+            single, = ax.plot([], [], color=PALETTE["red"], ls=(0, (2, 2)), lw=1.3, label="single node", zorder=5)
+            self.orbit_lines.append(line)
+            self.single_lines.append(single)
+            degree_axis(ax)
+            ax.set_ylabel("temperature (°C)")
+        shell.legend(fontsize=7, loc="upper right")
+        shell.set_title("shell", fontsize=10)
+        components.set_title("components", fontsize=10)
+        self._band = tuple(celsius(t) for t in (operating_range() if band is None else band))
+        year.axhspan(*self._band, color=BAND_COLOR, alpha=0.12, lw=0)
+        self.single_max, = year.plot([], [], color="0.4", ls="--", lw=1.0, label="single node")
+        self.single_min, = year.plot([], [], color="0.4", ls="--", lw=1.0)
+        self.year_max, = year.plot([], [], color=BRANCH_COLORS["t_max"], lw=1.6, label=r"components $T_{max}$")
+        self.year_min, = year.plot([], [], color=BRANCH_COLORS["t_min"], lw=1.6, label=r"components $T_{min}$")
+        year.set_xlim(days[0], days[-1])
+        year.set_xlabel("time since deployment (days)")
+        year.set_ylabel("temperature (°C)")
+        year.set_title("the mission year", fontsize=10)
+        self._legend_place = None
+        self.animate(*self.orbit_lines, *self.single_lines, self.single_max, self.single_min, self.year_max,
+                     self.year_min)
+
+    def update(self, orbit, single, year, single_year):
+        """``orbit`` a TwoNodeTemperature, ``single`` the single node's
+        PeriodicTemperature over the same orbit; ``year`` a TwoNodeYearlyExtremes and
+        ``single_year`` the single node's YearlyExtremes, K."""
+        nu = np.degrees(orbit.true_anomaly)
+        nu_single, t_single = np.degrees(single.true_anomaly), celsius(single.temperature)
+        orbit_values = []
+        for line, single_line, which in zip(self.orbit_lines, self.single_lines,
+                                             ("shell_temperature", "component_temperature")):
+            values = celsius(getattr(orbit, which))
+            line.set_data(nu, values)
+            single_line.set_data(nu_single, t_single)
+            orbit_values.append(values)
+        orbit_values.append(t_single)
+        self.axes[0].set_ylim(*rounded_limits(min(np.min(v) for v in orbit_values),
+                                              max(np.max(v) for v in orbit_values), 5.0))
+        year_values = [celsius(single_year.t_max), celsius(single_year.t_min), celsius(year.component_t_max),
+                       celsius(year.component_t_min)]
+        for line, days, values in zip((self.single_max, self.single_min, self.year_max, self.year_min),
+                                      (single_year.days, single_year.days, year.days, year.days), year_values):
+            line.set_data(days, values)
+        low = min(self._band[0], *(np.min(v) for v in year_values))
+        high = max(self._band[1], *(np.max(v) for v in year_values))
+        limits = rounded_limits(low, high, 5.0, pad=0.05)
+        self.axes[2].set_ylim(*limits)
+        place = emptiest_place(self.axes[2], (self.single_max, self.single_min, self.year_max, self.year_min),
+                               _YEAR_LEGEND_PLACES)
+        if place != self._legend_place:                    # a new legend: the static picture is drawn again
+            self.axes[2].legend(fontsize=7, loc=place)
+            self._legend_place = place
 
 
-def draw_real_sun_panel(axes, constant, real, eps_u, band=None):
-    """The real-Sun explorer's panel: Fig 17 for one ``eps_u`` with the constant I_s
-    (``constant``, a YearlyExtremes, grey dashed) and, unless None, under the real Sun
-    (``real``, coloured), over the acceptable ``band`` (K, Table 1's by default)."""
-    ax = axes[0]
-    low, high = (celsius(t) for t in (operating_range() if band is None else band))
-    ax.axhspan(low, high, color=BAND_COLOR, alpha=0.12, lw=0)
-    ax.plot(constant.days, celsius(constant.t_max), color="0.5", lw=1.2, ls="--",
-            label=r"$I_s$ = 1367 W/m² (the paper)")
-    ax.plot(constant.days, celsius(constant.t_min), color="0.5", lw=1.2, ls="--")
-    if real is not None:
-        ax.plot(real.days, celsius(real.t_max), color=BRANCH_COLORS["t_max"], lw=1.6, label=r"$T_{max}$, $I_s(t)$")
-        ax.plot(real.days, celsius(real.t_min), color=BRANCH_COLORS["t_min"], lw=1.6, label=r"$T_{min}$, $I_s(t)$")
-    ax.set_xlim(constant.days[0], constant.days[-1])
-    ax.set_xlabel("time since deployment $t$ (days)")
-    ax.set_ylabel("temperature (°C)")
-    ax.set_title(rf"the paper's Fig 17, $\varepsilon_u$ = {eps_u:.2f}", fontsize=10)
-    ax.legend(fontsize=8, loc="center right")
-    return axes
+#: Where the year panel's legend may go, all on the right (see :func:`~cubesat_thermal.plots.live.emptiest_place`).
+_YEAR_LEGEND_PLACES = (("upper right", (0.6, 1.0, 0.72, 1.0)), ("center right", (0.6, 1.0, 0.36, 0.64)),
+                       ("lower right", (0.6, 1.0, 0.0, 0.28)))
+
+
+class RealSunLive(LiveFigure):
+    """The real-Sun explorer's figure, built once and updated: Fig 17 for one ε_u over
+    ``days`` with the constant I_s (grey, dashed) and, when given, under the real Sun
+    (coloured), over Table 1's acceptable ``band`` (K, by default). The y axis snaps to
+    5 K; the legend names the real-Sun branches only while they are shown."""
+
+    def __init__(self, days, band=None):
+        super().__init__((8.0, 3.8))
+        ax = self.ax
+        self._band = tuple(celsius(t) for t in (operating_range() if band is None else band))
+        ax.axhspan(*self._band, color=BAND_COLOR, alpha=0.12, lw=0)
+        self.constant_max, = ax.plot([], [], color="0.5", lw=1.2, ls="--", label=r"$I_s$ = 1367 W/m² (the paper)")
+        self.constant_min, = ax.plot([], [], color="0.5", lw=1.2, ls="--")
+        self.real_max, = ax.plot([], [], color=BRANCH_COLORS["t_max"], lw=1.6, label=r"$T_{max}$, $I_s(t)$")
+        self.real_min, = ax.plot([], [], color=BRANCH_COLORS["t_min"], lw=1.6, label=r"$T_{min}$, $I_s(t)$")
+        ax.set_xlim(days[0], days[-1])
+        ax.set_xlabel("time since deployment $t$ (days)")
+        ax.set_ylabel("temperature (°C)")
+        self.title = ax.set_title(r"the paper's Fig 17, $\varepsilon_u$ = 0.00", fontsize=10)
+        self._real_shown = None
+        self.animate(self.constant_max, self.constant_min, self.real_max, self.real_min, self.title)
+
+    def update(self, constant, real, eps_u):
+        """``constant`` the YearlyExtremes with I_s fixed, ``real`` under the real Sun (or
+        None), both K, for the bare-surface emissivity ``eps_u``."""
+        values = [celsius(constant.t_max), celsius(constant.t_min)]
+        self.constant_max.set_data(constant.days, values[0])
+        self.constant_min.set_data(constant.days, values[1])
+        shown = real is not None
+        if shown:
+            values += [celsius(real.t_max), celsius(real.t_min)]
+            self.real_max.set_data(real.days, values[2])
+            self.real_min.set_data(real.days, values[3])
+        for line in (self.real_max, self.real_min):
+            line.set_visible(shown)
+        if shown != self._real_shown:
+            handles = [self.constant_max] + ([self.real_max, self.real_min] if shown else [])
+            self.ax.legend(handles=handles, fontsize=8, loc="center right")
+            self._real_shown = shown
+        low = min(self._band[0], *(np.min(v) for v in values))
+        high = max(self._band[1], *(np.max(v) for v in values))
+        self.ax.set_ylim(*rounded_limits(low, high, 5.0, pad=0.05))
+        self.title.set_text(rf"the paper's Fig 17, $\varepsilon_u$ = {eps_u:.2f}")

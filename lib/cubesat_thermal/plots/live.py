@@ -54,7 +54,7 @@ from PIL import Image
 
 from .style import style_axes
 
-__all__ = ["LIVE_DPI", "LiveFigure", "RedrawLive", "redraw", "rounded_limits", "set_band"]
+__all__ = ["LIVE_DPI", "LiveFigure", "RedrawLive", "emptiest_place", "redraw", "rounded_limits", "set_band"]
 
 #: Pixels per inch of an explorer's figure: modest, so a frame renders and travels fast.
 LIVE_DPI = 88
@@ -211,6 +211,20 @@ def set_band(patch, start, stop):
         xy = np.asarray(patch.get_xy(), dtype=float)
         xy[:, 0] = [start, start, stop, stop, start][:len(xy)]
         patch.set_xy(xy)
+
+
+def emptiest_place(ax, lines, places):
+    """A fixed rule in place of matplotlib's ``loc="best"`` for a legend drawn with the
+    static picture: of ``places`` ((loc, (x0, x1, y0, y1)) in axes fraction, in order of
+    preference), the one whose box holds the fewest points of ``lines`` (Line2D) at the
+    axes' current limits. The legend then moves only when the choice changes (make it
+    again then: a new legend redraws the static picture)."""
+    x = np.concatenate([np.asarray(line.get_xdata(), dtype=float) for line in lines])
+    y = np.concatenate([np.asarray(line.get_ydata(), dtype=float) for line in lines])
+    (x_low, x_high), (y_low, y_high) = ax.get_xlim(), ax.get_ylim()
+    fx, fy = (x - x_low) / (x_high - x_low), (y - y_low) / (y_high - y_low)
+    counts = [np.count_nonzero((fx >= x0) & (fx <= x1) & (fy >= y0) & (fy <= y1)) for _, (x0, x1, y0, y1) in places]
+    return places[int(np.argmin(counts))][0]
 
 
 class RedrawLive(LiveFigure):

@@ -27,9 +27,7 @@ import numpy as np
 from .. import constants as k
 from ..constants import LAUNCH_DATE
 from ..orbit import CircularOrbit
-from ..plots.beta_year import draw_beta_year_panel
-from ..plots.live import RedrawLive
-from ..plots.style import WIDE
+from ..plots.beta_year import BetaYearLive
 from ..seasons import beta_year_summary
 from ..sun import MEAN_LONGITUDE_RATE
 from ..units import altitude_km, radius_from_altitude_km
@@ -111,8 +109,8 @@ class BetaYearExplorer(Explorer):
                 f"{state['node_sun_rate'] * per_day:+.3f}°/day")
 
     def figure(self, state):
-        return RedrawLive(WIDE, draw_beta_year_panel)
+        reference = (self.reference["days"], self.reference["beta"], "the paper's orbit and launch")
+        return BetaYearLive(state, state["launch"], reference=reference)
 
     def draw(self, state):
-        reference = (self.reference["days"], self.reference["beta"], "the paper's orbit and launch")
-        self.live.update(state, state["launch"], state["orbit"], reference=reference)
+        self.live.update(state, state["launch"], state["orbit"])

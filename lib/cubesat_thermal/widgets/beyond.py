@@ -11,6 +11,7 @@
 """
 
 import datetime as _dt
+import functools
 import html
 
 import ipywidgets as widgets
@@ -21,7 +22,7 @@ from ..constants import LAUNCH_DATE
 from ..fluxes import face_normals_local, face_tilts
 from ..orbit import CircularOrbit, eclipse_half_arc, sun_direction_local
 from ..orbit_load import orbit_heat_load
-from ..plots.beyond import draw_insulation_panels, draw_ray_tracing_panels, draw_real_sun_panel
+from ..plots.beyond import InsulationLive, RealSunLive, draw_ray_tracing_panels
 from ..plots.live import RedrawLive
 from ..power import HARVESTED_MEAN, orbit_mean_harvested_power
 from ..raytrace import MonteCarloEstimate, ray_scores, running_estimate
@@ -158,7 +159,7 @@ class InsulationExplorer(Explorer):
         self.load = orbit_heat_load(self.spacecraft, k.ORBIT_RADIUS, self.beta)
         self.orbit_power = {0.0: 0.0,
                             HARVESTED_MEAN: orbit_mean_harvested_power(self.spacecraft, k.ORBIT_RADIUS, self.beta)}
-        self._years, self._single_years = {}, {}
+        self._years, self._single_years, self._singles = {}, {}, {}
         self.half_eclipse = np.degrees(eclipse_half_arc(k.ORBIT_RADIUS, self.beta))
         values = [value for _, value in self.POWER_OPTIONS]
         if internal_power not in values:
@@ -183,6 +184,17 @@ class InsulationExplorer(Explorer):
                                                                  MISSION_DAYS, internal_power=internal_power)
         return self._years[internal_power], self._single_years[internal_power]
 
+    def _single(self, heat_capacity, power):
+        """The single node of ``heat_capacity`` J/K dissipating ``power`` W over the orbit,
+        kept per pair (a change of the couplings alone does not solve it again)."""
+        key = (float(heat_capacity), float(power))
+        if key not in self._singles:
+            if len(self._singles) >= 256:
+                self._singles.clear()
+            self._singles[key] = periodic_temperature(self.spacecraft, k.ORBIT_RADIUS, self.beta, heat_capacity,
+                                                      internal_power=power)
+        return self._singles[key]
+
     @property
     def year(self):
         """The :class:`~cubesat_thermal.two_node.TwoNodeYear` of the current power option."""
@@ -200,8 +212,7 @@ class InsulationExplorer(Explorer):
         orbit = two_node_periodic(self.spacecraft, k.ORBIT_RADIUS, self.beta, *args, heat_load=self.load,
                                   internal_power=power)
         year = two_node_year_.extremes(*args)
-        single = periodic_temperature(self.spacecraft, k.ORBIT_RADIUS, self.beta,
-                                      self.shell_heat_capacity + component_heat_capacity, internal_power=power)
+        single = self._single(self.shell_heat_capacity + component_heat_capacity, power)
         return {
             "internal_power": internal_power, "power": float(power), "single_year": single_year,
             "orbit": orbit, "year": year, "single": single,
@@ -229,18 +240,22 @@ class InsulationExplorer(Explorer):
                 "0 °C to 60 °C).")
 
     def figure(self, state):
-        live = RedrawLive((11.0, 3.6), draw_insulation_panels, ncols=3)
-        live.axes[1].sharey(live.axes[0])
-        return live
+        half = self.half_eclipse
+        return InsulationLive(MISSION_DAYS, (180.0 - half, 180.0 + half) if half > 0 else None)
 
     def draw(self, state):
-        half = self.half_eclipse
-        self.live.update(state["orbit"], state["single"], state["year"], state["single_year"],
-                         (180.0 - half, 180.0 + half) if half > 0 else None)
+        self.live.update(state["orbit"], state["single"], state["year"], state["single_year"])
 
 
 
 # ------------------------------------------------------------------ the real Sun
+
+@functools.lru_cache(maxsize=4096)
+def _mission_environment(jd):
+    """:func:`~cubesat_thermal.sun.environment_on` kept per Julian date: the days of the
+    mission do not change with the sliders, nor their environments."""
+    return environment_on(jd)
+
 
 class RealSunExplorer(Explorer):
     """Controls: a checkbox for the Earth–Sun distance (I_s(t) = 1367 W/m² (1 au / r)²,
@@ -250,8 +265,9 @@ class RealSunExplorer(Explorer):
     under the real Sun (coloured).
 
     The explorer sweeps β on a 1° grid (the book's figures use 0.5°; the extremes move
-    by less than 0.01 K) and keeps the constant-I_s year of each ε_u it has seen, so
-    the checkbox costs one sweep. ``state`` (SI): ``constant`` and ``real``
+    by less than 0.01 K) and keeps the year of each ε_u it has seen, with and without
+    the distance, and the day's environments of the mission, so a new ε_u costs the
+    sweeps alone and the checkbox nothing new. ``state`` (SI): ``constant`` and ``real``
     (YearlyExtremes, ``real`` None when unchecked), ``t_min``, ``t_max`` K of the
     chosen model, ``t_min_day``, ``t_max_day``. ε_u = 0 shows the library's message.
     """
@@ -261,7 +277,7 @@ class RealSunExplorer(Explorer):
     BETA_STEP = np.radians(1.0)
 
     def __init__(self, distance=True, eps_u=k.BARE_EMISSIVITY, draw=True):
-        self._constant = {}
+        self._constant, self._real = {}, {}
         controls = {
             "distance": widgets.Checkbox(value=distance, description="Earth–Sun distance (I_s ∝ 1/r²)",
                                          indent=False),
@@ -273,17 +289,22 @@ class RealSunExplorer(Explorer):
         """Forget the results kept from earlier slider positions (the next change computes
         afresh, as on a first visit)."""
         self._constant.clear()
+        self._real.clear()
 
     def _year(self, eps_u, distance):
-        spacecraft = libertad2(eps_u=eps_u)
-        if not distance:
-            key = float(eps_u)
-            if key not in self._constant:
-                self._constant[key] = yearly_extremes(spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS,
-                                                      beta_step=self.BETA_STEP)
-            return self._constant[key]
-        return yearly_extremes(spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS, beta_step=self.BETA_STEP,
-                               environment=environment_on)
+        kept = self._real if distance else self._constant
+        key = float(eps_u)
+        if key not in kept:
+            if len(kept) >= 128:
+                kept.clear()
+            spacecraft = libertad2(eps_u=eps_u)
+            if distance:
+                kept[key] = yearly_extremes(spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS,
+                                            beta_step=self.BETA_STEP, environment=_mission_environment)
+            else:
+                kept[key] = yearly_extremes(spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS,
+                                            beta_step=self.BETA_STEP)
+        return kept[key]
 
     def compute(self, distance, eps_u):
         constant = self._year(eps_u, False)
@@ -309,7 +330,7 @@ class RealSunExplorer(Explorer):
                 f"and {celsius(state['constant_t_max']):.2f} °C.")
 
     def figure(self, state):
-        return RedrawLive((8.0, 3.8), draw_real_sun_panel)
+        return RealSunLive(MISSION_DAYS)
 
     def draw(self, state):
         self.live.update(state["constant"], state["real"], state["eps_u"])
