@@ -22,6 +22,8 @@ MOVES = {
                         ("eps_u", 0.0)],
     "BetaYearExplorer": [("inclination", 98.1), ("raan", 185.0), ("inclination", 51.6), ("altitude", 400.0),
                          ("raan", 119.5), ("launch", datetime.date(2021, 1, 1)), ("altitude", 0.0)],
+    "OrbitSunExplorer": [("day", 10.0), ("day", 200.0), ("inclination", 51.6), ("altitude", 400.0),
+                         ("altitude", -100.0)],
     "TemperatureExplorer": [("t_initial", 321.0), ("t_initial", 322.0), ("eps_u", 0.4), ("beta", 80.0),
                             ("altitude", 900.0)],
     "FourierExplorer": [("n_modes", 4), ("n_modes", 5), ("beta", 75.0), ("altitude", 1400.0)],

@@ -33,10 +33,11 @@ from ..sun import (
     sun_right_ascension_declination,
 )
 from ..units import altitude_km, degrees_per_day, wrap_degrees
+from .live import LiveFigure
 from .style import PALETTE, SUN_COLOR, TALL, WIDE, gecs_axes_3d, new_figure
 
 __all__ = ["keplerian_elements_figure", "nodal_rate_figure", "ecliptic_figure", "sun_coordinates_figure",
-           "sun_check_figure", "node_sun_figure", "draw_node_sun"]
+           "sun_check_figure", "node_sun_figure", "draw_node_sun", "OrbitSunLive"]
 
 EQUATOR_COLOR = PALETTE["blue"]
 ORBIT_COLOR = PALETTE["ink"]
@@ -436,3 +437,32 @@ def draw_node_sun(axes, days, raan, sun_right_ascension, mark_day=None, title=""
     if title:
         axes[0].get_figure().suptitle(title, fontsize=10)
     return axes
+
+
+class OrbitSunLive(LiveFigure):
+    """The chapter 08 explorer's figure, built once by :func:`draw_node_sun` and
+    updated: Ω(t) of the node and Ω_s(t) of the Sun (it does not move) over
+    ``days`` after ``launch``, their difference below, the chosen day marked and the
+    title (a suptitle) above. ``title`` at construction holds the room the title will
+    need."""
+
+    def __init__(self, days, raan, sun_right_ascension, mark_day=0.0, title="", launch=LAUNCH_DATE):
+        super().__init__(TALL, nrows=2, sharex=True, height_ratios=(1.3, 1))
+        top, bottom = self.axes
+        draw_node_sun(self.axes, days, raan, sun_right_ascension, mark_day, title, launch)
+        self.node, self.difference = top.lines[0], bottom.lines[0]
+        self.marks = [top.lines[-1], bottom.lines[-1]]
+        self.title = self.figure.suptitle(title, fontsize=10)          # the one draw_node_sun made
+        self._sun_deg = np.degrees(np.asarray(sun_right_ascension, dtype=float)) % 360.0
+        # The Sun's line does not move: named only to stay drawn over the node's, as before.
+        self.animate(self.node, top.lines[1], self.difference, *self.marks, self.title)
+
+    def update(self, days, raan, mark_day, title):
+        """Ω(t) (rad) at ``days`` (those of the construction), ``mark_day`` (days) and
+        the ``title``."""
+        raan_deg = np.degrees(np.asarray(raan, dtype=float)) % 360.0
+        self.node.set_data(*_broken(days, raan_deg))
+        self.difference.set_data(*_broken(days, wrap_degrees(raan_deg - self._sun_deg)))
+        for mark in self.marks:
+            mark.set_xdata([float(mark_day)] * 2)
+        self.title.set_text(title)

@@ -18,9 +18,7 @@ import numpy as np
 from .. import constants as k
 from ..constants import LAUNCH_DATE as LAUNCH
 from ..orbit import SUN_SYNCHRONOUS_RATE, CircularOrbit, sun_synchronous_inclination
-from ..plots.live import RedrawLive
-from ..plots.orbit_sun import draw_node_sun
-from ..plots.style import TALL
+from ..plots.orbit_sun import OrbitSunLive
 from ..seasons import beta_angle
 from ..sun import julian_date, sun_right_ascension_declination
 from ..units import altitude_km, radius_from_altitude_km, wrap_degrees
@@ -112,11 +110,13 @@ class OrbitSunExplorer(Explorer):
                 f"(Ω − Ω_s = {difference:+.2f}°); β = {np.degrees(state['beta']):+.2f}°")
 
     def figure(self, state):
-        return RedrawLive(TALL, draw_node_sun, nrows=2, sharex=True, height_ratios=(1.3, 1))
+        return OrbitSunLive(state["days"], state["raan_year"], state["sun_ra_year"], state["day"],
+                            self._title(state), self.launch)
+
+    def _title(self, state):
+        return (rf"$i$ = {np.degrees(state['inclination']):.1f}°, $R$ = {state['radius'] / 1e3:.0f} km, "
+                rf"$\Omega_0$ = {np.degrees(self.raan0):.0f}°: "
+                rf"$\dot\Omega$ = {np.degrees(state['rate']) * 86400:.3f}°/day")
 
     def draw(self, state):
-        title = (rf"$i$ = {np.degrees(state['inclination']):.1f}°, $R$ = {state['radius'] / 1e3:.0f} km, "
-                 rf"$\Omega_0$ = {np.degrees(self.raan0):.0f}°: "
-                 rf"$\dot\Omega$ = {np.degrees(state['rate']) * 86400:.3f}°/day")
-        self.live.update(state["days"], state["raan_year"], state["sun_ra_year"], mark_day=state["day"],
-                         title=title, launch=self.launch)
+        self.live.update(state["days"], state["raan_year"], state["day"], self._title(state))
