@@ -333,7 +333,8 @@ class BetaYearLive(LiveFigure):
             self._launch = launch
         handles = [self.xi_lines[0]] + ([self.reference] if self.reference is not None else []) + [self.beta]
         handles += [self.free] if free else []
-        legend = (tuple(h.get_label() for h in handles), emptiest_place(ax, [self.beta], _LEGEND_PLACES))
+        legend = (tuple(h.get_label() for h in handles), emptiest_place(ax, [self.beta], _LEGEND_PLACES,
+                                                                                  self._legend and self._legend[1]))
         if legend != self._legend:                 # a new legend: the static picture is drawn again
             ax.legend(handles=handles, loc=legend[1], fontsize=8)
             self._legend = legend

@@ -397,7 +397,7 @@ class InsulationLive(LiveFigure):
         limits = rounded_limits(low, high, 5.0, pad=0.05)
         self.axes[2].set_ylim(*limits)
         place = emptiest_place(self.axes[2], (self.single_max, self.single_min, self.year_max, self.year_min),
-                               _YEAR_LEGEND_PLACES)
+                               _YEAR_LEGEND_PLACES, self._legend_place)
         if place != self._legend_place:                    # a new legend: the static picture is drawn again
             self.axes[2].legend(fontsize=7, loc=place)
             self._legend_place = place

@@ -213,18 +213,21 @@ def set_band(patch, start, stop):
         patch.set_xy(xy)
 
 
-def emptiest_place(ax, lines, places):
+def emptiest_place(ax, lines, places, current=None):
     """A fixed rule in place of matplotlib's ``loc="best"`` for a legend drawn with the
     static picture: of ``places`` ((loc, (x0, x1, y0, y1)) in axes fraction, in order of
     preference), the one whose box holds the fewest points of ``lines`` (Line2D) at the
-    axes' current limits. The legend then moves only when the choice changes (make it
-    again then: a new legend redraws the static picture)."""
+    axes' current limits; the ``current`` place is kept while none holds fewer. The
+    legend then moves only when the choice changes (make it again then: a new legend
+    redraws the static picture)."""
     x = np.concatenate([np.asarray(line.get_xdata(), dtype=float) for line in lines])
     y = np.concatenate([np.asarray(line.get_ydata(), dtype=float) for line in lines])
     (x_low, x_high), (y_low, y_high) = ax.get_xlim(), ax.get_ylim()
     fx, fy = (x - x_low) / (x_high - x_low), (y - y_low) / (y_high - y_low)
-    counts = [np.count_nonzero((fx >= x0) & (fx <= x1) & (fy >= y0) & (fy <= y1)) for _, (x0, x1, y0, y1) in places]
-    return places[int(np.argmin(counts))][0]
+    counts = {loc: np.count_nonzero((fx >= x0) & (fx <= x1) & (fy >= y0) & (fy <= y1))
+              for loc, (x0, x1, y0, y1) in places}
+    best = min(counts, key=lambda loc: counts[loc])           # the first of the fewest
+    return current if current in counts and counts[current] == counts[best] else best
 
 
 class RedrawLive(LiveFigure):

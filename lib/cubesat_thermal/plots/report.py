@@ -4,9 +4,10 @@
 import numpy as np
 
 from ..units import celsius
+from .live import LiveFigure, emptiest_place, rounded_limits, set_band
 from .style import PALETTE, WIDE, month_axis, new_figure, style_axes
 
-__all__ = ["draw_report_extremes", "draw_report_year"]
+__all__ = ["draw_report_extremes", "draw_report_year", "ReportLive"]
 
 
 def _band(ax, report):
@@ -60,3 +61,62 @@ def draw_report_year(report, ax=None):
     month_axis(ax, report.launch, report.days)
     ax.legend(fontsize=7, loc="best")
     return fig
+
+
+#: Where a legend of :class:`ReportLive` may go, in order of preference (see
+#: :func:`~cubesat_thermal.plots.live.emptiest_place`).
+_LEGEND_PLACES = (("upper right", (0.55, 1.0, 0.7, 1.0)), ("lower right", (0.55, 1.0, 0.0, 0.3)),
+                  ("upper left", (0.0, 0.45, 0.7, 1.0)), ("lower left", (0.0, 0.45, 0.0, 0.3)),
+                  ("center right", (0.55, 1.0, 0.35, 0.65)), ("center left", (0.0, 0.45, 0.35, 0.65)))
+
+
+class ReportLive(LiveFigure):
+    """Figs 16 and 17 of a :class:`~cubesat_thermal.report.ThermalReport` side by side
+    (:func:`draw_report_extremes`, :func:`draw_report_year`, drawn once from the first
+    ``report``) and updated for reports of the same components, launch and days: the
+    curves, the worst days, the |β| visited, ξ, the title and the legends' labels. The
+    y axes snap to 10 K around the data and the components' range."""
+
+    def __init__(self, report, size=(10.0, 3.8)):
+        super().__init__(size, 1, 2)
+        left, right = self.axes
+        draw_report_extremes(report, left)
+        draw_report_year(report, right)
+        self.sweep_max, self.sweep_min, self.xi = left.lines[:3]
+        self.visited = left.patches[1]
+        self.year_max, self.year_min, self.coldest, self.hottest = right.lines[:4]
+        self.title = left.title
+        self._band = (celsius(max(c.low for c in report.components)), celsius(min(c.high for c in report.components)))
+        self._legends = [None, None]
+        # The |β| visited stays in the static picture (drawn over it, it would veil the
+        # legend): a new orbit draws that again, a new satellite on the same orbit does not.
+        self.animate(self.sweep_max, self.sweep_min, self.xi, self.year_max, self.year_min, self.coldest,
+                     self.hottest, self.title)
+
+    def update(self, report):
+        """Draw ``report`` (of the same components, launch and days as the first)."""
+        left, right = self.axes
+        beta = np.degrees(report.sweep_beta)
+        self.sweep_max.set_data(beta, celsius(report.sweep_t_max))
+        self.sweep_min.set_data(beta, celsius(report.sweep_t_min))
+        visited = np.degrees(np.abs(report.beta))
+        set_band(self.visited, visited.min(), visited.max())
+        self.xi.set_xdata([np.degrees(report.orbit.eclipse_half_angle)] * 2)
+        self.year_max.set_data(report.days, celsius(report.t_max))
+        self.year_min.set_data(report.days, celsius(report.t_min))
+        self.coldest.set_data([report.coldest["day"]], [celsius(report.coldest["temperature"])])
+        self.hottest.set_data([report.hottest["day"]], [celsius(report.hottest["temperature"])])
+        for line, name in ((self.sweep_max, "hot"), (self.year_max, "hot"), (self.sweep_min, "cold"),
+                           (self.year_min, "cold")):
+            line.set_label(f"T_{'max' if name == 'hot' else 'min'} ({getattr(report, name + '_label')})")
+        self.title.set_text(f"{report.name or 'satellite'}: extremes against β ({report.attitude.label})")
+        for i, (ax, lines) in enumerate(((left, (self.sweep_max, self.sweep_min)),
+                                         (right, (self.year_max, self.year_min)))):
+            values = np.concatenate([np.asarray(line.get_ydata(), dtype=float) for line in lines])
+            ax.set_ylim(*rounded_limits(min(self._band[0], np.nanmin(values)),
+                                        max(self._band[1], np.nanmax(values)), 10.0, pad=0.05))
+            place = emptiest_place(ax, lines, _LEGEND_PLACES, self._legends[i] and self._legends[i][0])
+            legend = (place, tuple(line.get_label() for line in lines))
+            if legend != self._legends[i]:              # a new legend: the static picture is drawn again
+                ax.legend(fontsize=7, loc=place)
+                self._legends[i] = legend

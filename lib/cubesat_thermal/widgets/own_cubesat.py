@@ -9,8 +9,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from ..orbit import mission_orbit
-from ..plots.live import RedrawLive
-from ..plots.report import draw_report_extremes, draw_report_year
+from ..plots.report import ReportLive
 from ..report import thermal_report
 from ..spacecraft import FACE_NAMES, cubesat
 from ..units import celsius
@@ -20,11 +19,6 @@ __all__ = ["OwnCubeSatExplorer"]
 
 SIZES = {"1U": (1, 1, 1), "2U": (1, 1, 2), "3U": (1, 1, 3), "6U": (1, 2, 3), "12U": (2, 2, 3)}
 LAUNCH = _dt.datetime(2026, 3, 1)
-
-
-def _draw(axes, report):
-    draw_report_extremes(report, axes[0])
-    draw_report_year(report, axes[1])
 
 
 class OwnCubeSatExplorer(Explorer):
@@ -71,7 +65,7 @@ class OwnCubeSatExplorer(Explorer):
                 f"days ({html.escape(r.attitude.label)})</span>")
 
     def figure(self, state):
-        return RedrawLive((10.0, 3.8), _draw, 1, 2)
+        return ReportLive(state["report"])
 
     def draw(self, state):
         self.live.update(state["report"])
