@@ -27,6 +27,8 @@ MOVES = {
     "OwnCubeSatExplorer": [("alpha_u", 0.55), ("alpha_u", 0.6), ("eps_u", 0.32), ("altitude_km", 500.0),
                            ("inclination_deg", 98.0), ("size", "6U"), ("attitude", "sun"),
                            ("orbit", "Sun-synchronous"), ("ltan", 6.0), ("attitude", "tumbling"), ("alpha_u", 1.0)],
+    "RayTracingExplorer": [("seed", 2019), ("seed", 2020), ("quantity", "albedo"), ("true_anomaly", 65.0),
+                           ("true_anomaly", 70.0), ("n_rays", 1e5), ("face", "top"), ("face", "left"), ("seed", -1)],
     "TemperatureExplorer": [("t_initial", 321.0), ("t_initial", 322.0), ("eps_u", 0.4), ("beta", 80.0),
                             ("altitude", 900.0)],
     "FourierExplorer": [("n_modes", 4), ("n_modes", 5), ("beta", 75.0), ("altitude", 1400.0)],

@@ -33,7 +33,7 @@ from .extremes import BAND_COLOR, BRANCH_COLORS, EMISSIVITY_LINESTYLES
 from .live import LiveFigure, emptiest_place, rounded_limits
 from .style import ECLIPSE_COLOR, PALETTE, WIDE, degree_axis, month_axis, new_figure
 
-__all__ = ["draw_ray_tracing_panels", "InsulationLive", "RealSunLive",
+__all__ = ["RayTracingLive", "InsulationLive", "RealSunLive",
            "draw_mc_convergence", "mc_convergence_figure", "mc_albedo_figure", "t0_error_figure",
            "draw_two_node_orbit", "two_node_orbit_figure", "two_node_year_figure", "solar_irradiance_figure",
            "real_sun_extremes_figure", "COUPLING_COLORS"]
@@ -307,29 +307,94 @@ def real_sun_extremes_figure(constant, real, emissivities, launch=None, band=Non
 
 # ------------------------------------------------------------------ the explorers' panels
 
-def draw_ray_tracing_panels(axes, counts, running, exact):
-    """The ray-tracing explorer's panels: the run converging on log-log axes
-    (:func:`draw_mc_convergence`; a note instead when the face sees no Earth) on
-    ``axes[0]``, and the running estimate with its ±2σ band against the quadrature
-    ``exact`` on ``axes[1]``. ``running`` a MonteCarloEstimate over ``counts``."""
-    left, right = axes
-    counts = np.asarray(counts)
-    if exact > 0 and counts[-1] > 1:
+class RayTracingLive(LiveFigure):
+    """The ray-tracing explorer's figure, built once and updated: the run converging on
+    log-log axes (:func:`draw_mc_convergence`, drawn once from the first run; a note
+    instead when the face sees no Earth) on ``axes[0]``, and the running estimate with
+    its ±2σ band against the quadrature on ``axes[1]``. ``counts``, ``running`` and
+    ``exact`` as for :meth:`update`."""
+
+    NOTE = "this face sees no Earth:\nevery ray misses, the estimate is exactly 0"
+
+    def __init__(self, counts, running, exact):
+        super().__init__((9.5, 3.6), ncols=2)
+        left, right = self.axes
         draw_mc_convergence(left, counts, running, exact, "error against N")
-    else:
-        left.text(0.5, 0.5, "this face sees no Earth:\nevery ray misses, the estimate is exactly 0",
-                  ha="center", va="center", transform=left.transAxes)
-    estimate = np.asarray(running.estimate)
-    right.semilogx(counts, estimate, color=PALETTE["blue"], lw=1.4, label="running estimate")
-    band = 2 * np.nan_to_num(np.asarray(running.standard_error))
-    right.fill_between(counts, estimate - band, estimate + band, color=PALETTE["blue"], alpha=0.2, lw=0,
-                       label="±2 standard errors")
-    right.axhline(exact, color="k", lw=1.0, ls="--", label="quadrature")
-    right.set_xlabel("rays $N$")
-    right.set_ylabel("view factor (–)")
-    right.set_title("the estimate settles on the quadrature", fontsize=10)
-    right.legend(fontsize=7)
-    return axes
+        self.error, self.sigma, self.slope = left.lines[:3]
+        self._labels = (left.get_xlabel(), left.get_ylabel(), left.title.get_text())
+        self.note = left.text(0.5, 0.5, self.NOTE, ha="center", va="center", transform=left.transAxes,
+                              visible=False)
+        self.estimate, = right.semilogx([], [], color=PALETTE["blue"], lw=1.4, label="running estimate")
+        self.band = right.fill_between([1.0, 2.0], [0.0, 0.0], [0.0, 0.0], color=PALETTE["blue"], alpha=0.2, lw=0,
+                                       label="±2 standard errors")
+        self.exact = right.axhline(0.0, color="k", lw=1.0, ls="--", label="quadrature")
+        right.set_xlabel("rays $N$")
+        right.set_ylabel("view factor (–)")
+        right.set_title("the estimate settles on the quadrature", fontsize=10)
+        right.legend(fontsize=7)
+        self._converging = None
+        self.animate(self.error, self.sigma, self.slope, self.band, self.estimate, self.exact)
+
+    def _show_convergence(self, shown):
+        """The left panel's two faces: the convergence on log-log axes, or the note."""
+        left = self.axes[0]
+        for artist in (self.error, self.sigma, self.slope, left.get_legend()):
+            artist.set_visible(shown)
+        self.note.set_visible(not shown)
+        scale = "log" if shown else "linear"
+        left.set_xscale(scale)
+        left.set_yscale(scale)
+        xlabel, ylabel, title = self._labels if shown else ("", "", "")
+        left.set_xlabel(xlabel)
+        left.set_ylabel(ylabel)
+        left.title.set_text(title)
+        if not shown:
+            left.set_xlim(0.0, 1.0)
+            left.set_ylim(0.0, 1.0)
+        self._converging = shown
+
+    def update(self, counts, running, exact):
+        """``running`` a MonteCarloEstimate over ``counts`` (rays), against the
+        quadrature ``exact``."""
+        left, right = self.axes
+        counts = np.asarray(counts, dtype=float)
+        estimate = np.asarray(running.estimate, dtype=float)
+        sigma = np.asarray(running.standard_error, dtype=float)
+        converging = bool(exact > 0 and counts[-1] > 1)
+        if converging != self._converging:
+            self._show_convergence(converging)
+        x_limits = _log_limits(counts[0], counts[-1], 0.15)
+        if converging:
+            error = np.abs(estimate - exact)
+            error = np.where(error > 0, error, np.nan)
+            slope = sigma[-1] * np.sqrt(counts[-1]) / np.sqrt(counts)
+            self.error.set_data(counts, error)
+            self.sigma.set_data(counts, sigma)
+            self.slope.set_data(counts, slope)
+            values = np.concatenate([error, sigma, slope])
+            values = values[np.isfinite(values) & (values > 0)]
+            left.set_xlim(*x_limits)
+            if values.size:
+                left.set_ylim(*_log_limits(values.min(), values.max(), 0.1, snap=0.5))
+        band = 2 * np.nan_to_num(sigma)
+        low, high = estimate - band, estimate + band
+        self.estimate.set_data(counts, estimate)
+        self.band.set_verts([np.column_stack([np.concatenate([counts, counts[::-1]]),
+                                              np.concatenate([low, high[::-1]])])])
+        self.exact.set_ydata([exact, exact])
+        right.set_xlim(*x_limits)
+        bottom, top = min(low.min(), exact), max(high.max(), exact)
+        unit = 0.05 if top - bottom <= 0 else 10.0 ** np.floor(np.log10(top - bottom)) / 2
+        right.set_ylim(*rounded_limits(bottom, top, unit, pad=0.05))
+
+
+def _log_limits(low, high, margin, snap=None):
+    """Log-axis limits around ``low`` … ``high`` (> 0): widened by ``margin`` decades,
+    then, with ``snap``, out to whole multiples of ``snap`` decades."""
+    lo, hi = np.log10(low) - margin, np.log10(high) + margin
+    if snap:
+        lo, hi = np.floor(lo / snap) * snap, np.ceil(hi / snap) * snap
+    return float(10.0 ** lo), float(10.0 ** hi)
 
 
 class InsulationLive(LiveFigure):

@@ -217,7 +217,8 @@ def emptiest_place(ax, lines, places, current=None):
     """A fixed rule in place of matplotlib's ``loc="best"`` for a legend drawn with the
     static picture: of ``places`` ((loc, (x0, x1, y0, y1)) in axes fraction, in order of
     preference), the one whose box holds the fewest points of ``lines`` (Line2D) at the
-    axes' current limits; the ``current`` place is kept while none holds fewer. The
+    axes' current limits; the ``current`` place is kept while none holds fewer by more
+    than a tenth of the points. The
     legend then moves only when the choice changes (make it again then: a new legend
     redraws the static picture)."""
     x = np.concatenate([np.asarray(line.get_xdata(), dtype=float) for line in lines])
@@ -227,7 +228,8 @@ def emptiest_place(ax, lines, places, current=None):
     counts = {loc: np.count_nonzero((fx >= x0) & (fx <= x1) & (fy >= y0) & (fy <= y1))
               for loc, (x0, x1, y0, y1) in places}
     best = min(counts, key=lambda loc: counts[loc])           # the first of the fewest
-    return current if current in counts and counts[current] == counts[best] else best
+    slack = 0.1 * x.size                                      # so that a small move keeps the legend
+    return current if current in counts and counts[current] <= counts[best] + slack else best
 
 
 class RedrawLive(LiveFigure):

@@ -88,10 +88,10 @@ class ReportLive(LiveFigure):
         self.title = left.title
         self._band = (celsius(max(c.low for c in report.components)), celsius(min(c.high for c in report.components)))
         self._legends = [None, None]
-        # The |β| visited stays in the static picture (drawn over it, it would veil the
-        # legend): a new orbit draws that again, a new satellite on the same orbit does not.
-        self.animate(self.sweep_max, self.sweep_min, self.xi, self.year_max, self.year_min, self.coldest,
-                     self.hottest, self.title)
+        # The |β| visited moves with the orbit; the left legend is drawn over it, so it is
+        # named too (a new legend replaces it there, see update).
+        self.animate(self.sweep_max, self.sweep_min, self.xi, self.visited, self.year_max, self.year_min,
+                     self.coldest, self.hottest, self.title, left.get_legend())
 
     def update(self, report):
         """Draw ``report`` (of the same components, launch and days as the first)."""
@@ -118,5 +118,9 @@ class ReportLive(LiveFigure):
             place = emptiest_place(ax, lines, _LEGEND_PLACES, self._legends[i] and self._legends[i][0])
             legend = (place, tuple(line.get_label() for line in lines))
             if legend != self._legends[i]:              # a new legend: the static picture is drawn again
+                previous = ax.get_legend()
                 ax.legend(fontsize=7, loc=place)
+                if previous in self._animated:
+                    self._animated.remove(previous)
+                    self.animate(ax.get_legend())
                 self._legends[i] = legend

@@ -22,8 +22,7 @@ from ..constants import LAUNCH_DATE
 from ..fluxes import face_normals_local, face_tilts
 from ..orbit import CircularOrbit, eclipse_half_arc, sun_direction_local
 from ..orbit_load import orbit_heat_load
-from ..plots.beyond import InsulationLive, RealSunLive, draw_ray_tracing_panels
-from ..plots.live import RedrawLive
+from ..plots.beyond import InsulationLive, RayTracingLive, RealSunLive
 from ..power import HARVESTED_MEAN, orbit_mean_harvested_power
 from ..raytrace import MonteCarloEstimate, ray_scores, running_estimate
 from ..raytrace_checks import log_counts
@@ -114,12 +113,15 @@ class RayTracingExplorer(Explorer):
                 f"{name} = <b>{state['estimate']:.5f} ± {error:.5f}</b> (Monte Carlo) against "
                 f"<b>{state['exact']:.5f}</b> (quadrature): off by {z:+.2f} standard errors.")
 
+    @staticmethod
+    def _run(state):
+        return MonteCarloEstimate(state["running_estimate"], state["running_error"], state["n_rays"])
+
     def figure(self, state):
-        return RedrawLive((9.5, 3.6), draw_ray_tracing_panels, ncols=2)
+        return RayTracingLive(state["counts"], self._run(state), state["exact"])
 
     def draw(self, state):
-        run = MonteCarloEstimate(state["running_estimate"], state["running_error"], state["n_rays"])
-        self.live.update(state["counts"], run, state["exact"])
+        self.live.update(state["counts"], self._run(state), state["exact"])
 
 
 
