@@ -153,20 +153,24 @@ def periodic_affine_recurrence(a, b):
     """Solve x_{k+1} = a_k x_k + b_k (k = 0 … N−1) with x_N = x_0, for 2-vectors:
     ``a`` (..., N, 2, 2), ``b`` (..., N, 2). The inclusive prefix composition of the
     affine maps (Hillis–Steele doubling: log₂ N rounds of batched products) gives
-    x_{k+1} = Φ_k x_0 + y_k; periodicity fixes x_0 = (I − Φ_{N−1})⁻¹ y_{N−1}."""
+    x_{k+1} = Φ_k x_0 + y_k; periodicity fixes x_0 = (I − Φ_{N−1})⁻¹ y_{N−1}. The
+    matrix-vector products are written out term by term (the sums einsum would form, in
+    its order, without its overhead on many 2 × 2 stacks)."""
     n = a.shape[-3]
     pa, pb = a.copy(), b.copy()
     d = 1
     while d < n:
         na, nb = pa.copy(), pb.copy()
         na[..., d:, :, :] = pa[..., d:, :, :] @ pa[..., :-d, :, :]
-        nb[..., d:, :] = np.einsum("...ij,...j->...i", pa[..., d:, :, :], pb[..., :-d, :]) + pb[..., d:, :]
+        head, tail = pa[..., d:, :, :], pb[..., :-d, :]         # head @ tail, summed as einsum does
+        nb[..., d:, :] = (head[..., 0] * tail[..., None, 0] + head[..., 1] * tail[..., None, 1]) + pb[..., d:, :]
         pa, pb = na, nb
         d *= 2
     x0 = np.linalg.solve(np.eye(2) - pa[..., -1, :, :], pb[..., -1, :, None])[..., 0]
     x = np.empty_like(b)
     x[..., 0, :] = x0
-    x[..., 1:, :] = np.einsum("...kij,...j->...ki", pa[..., :-1, :, :], x0) + pb[..., :-1, :]
+    prefix, start = pa[..., :-1, :, :], x0[..., None, None, :]
+    x[..., 1:, :] = (prefix[..., 0] * start[..., 0] + prefix[..., 1] * start[..., 1]) + pb[..., :-1, :]
     return x
 
 

@@ -190,6 +190,21 @@ def _jacobian(ts, tc, c_s, c_c, g, sr, sa):
     return jac
 
 
+def _radau_combination(f):
+    """Σ_i a_ji f_i over the stages of ``f`` (..., 3, c), as ``einsum("ji,...ic->...jc")``
+    sums it (the same terms in the same order), without einsum's overhead on many small
+    stacks."""
+    a = RADAU_MATRIX
+    return (a[:, 0, None] * f[..., None, 0, :] + a[:, 1, None] * f[..., None, 1, :]
+            + a[:, 2, None] * f[..., None, 2, :])
+
+
+def _times_vector(m, v):
+    """m @ v for stacks of n × 2 matrices ``m`` (..., n, 2) and 2-vectors ``v`` (..., 2),
+    as ``einsum("...ij,...j->...i")`` sums it, term by term."""
+    return m[..., 0] * v[..., None, 0] + m[..., 1] * v[..., None, 1]
+
+
 def _collocation(h, q, c_s, c_c, g, sr, sa, guess, tolerance=1e-7, max_iterations=40, p=0.0):
     """Periodic Radau IIA collocation of the two-node equations by Newton's method.
 
@@ -212,7 +227,7 @@ def _collocation(h, q, c_s, c_c, g, sr, sa, guess, tolerance=1e-7, max_iteration
     previous = np.inf
     for _ in range(max_iterations):
         f = _rates(stages[..., 0], stages[..., 1], q, c_s, c_c, g, sr, sa, p)  # (..., N, 3, 2)
-        residual = stages - x[..., None, :] - hh * np.einsum("ji,...ic->...jc", RADAU_MATRIX, f)
+        residual = stages - x[..., None, :] - hh * _radau_combination(f)
         jac = _jacobian(stages[..., 0], stages[..., 1], c_s, c_c, g, sr, sa)   # (..., N, 3, 2, 2)
         # M = I − h (a_ji J_i) as a 6 × 6 block matrix, rows (j, node), columns (i, node).
         blocks = RADAU_MATRIX[:, :, None, None] * jac[..., None, :, :, :]     # (..., N, 3, 3, 2, 2)
@@ -221,7 +236,7 @@ def _collocation(h, q, c_s, c_c, g, sr, sa, guess, tolerance=1e-7, max_iteration
         solved = np.linalg.solve(m, rhs)                                    # (..., N, 6, 3)
         gain, offset = solved[..., :2], solved[..., 2]
         dx = periodic_affine_recurrence(gain[..., 4:, :], offset[..., 4:])
-        d_stages = (np.einsum("...ij,...j->...i", gain, dx) + offset).reshape(shape + (3, 2))
+        d_stages = (_times_vector(gain, dx) + offset).reshape(shape + (3, 2))
         stages += d_stages
         x += dx
         size = max(np.abs(dx).max(), np.abs(d_stages).max())
