@@ -267,9 +267,9 @@ def orbit_equivalence_figure(direct, library, shift, title=""):
 
 #: Where the explorer's legend may go, in order of preference (see
 #: :func:`~cubesat_thermal.plots.live.emptiest_place`).
-_LEGEND_PLACES = (("center right", (0.5, 1.0, 0.38, 0.62)), ("center left", (0.0, 0.5, 0.38, 0.62)),
-                  ("upper right", (0.5, 1.0, 0.7, 0.94)), ("lower right", (0.5, 1.0, 0.06, 0.3)),
-                  ("upper left", (0.0, 0.5, 0.7, 0.94)), ("lower left", (0.0, 0.5, 0.06, 0.3)))
+_LEGEND_PLACES = (("center right", (0.55, 1.0, 0.4, 0.58)), ("center left", (0.0, 0.45, 0.4, 0.58)),
+                  ("upper right", (0.55, 1.0, 0.78, 0.98)), ("lower right", (0.55, 1.0, 0.02, 0.2)),
+                  ("upper left", (0.0, 0.45, 0.78, 0.98)), ("lower left", (0.0, 0.45, 0.02, 0.2)))
 
 
 class BetaYearLive(LiveFigure):
