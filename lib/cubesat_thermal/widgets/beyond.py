@@ -292,6 +292,7 @@ class RealSunExplorer(Explorer):
         afresh, as on a first visit)."""
         self._constant.clear()
         self._real.clear()
+        _mission_environment.cache_clear()
 
     def _year(self, eps_u, distance):
         kept = self._real if distance else self._constant
