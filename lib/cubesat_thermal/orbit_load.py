@@ -37,9 +37,9 @@ the Sun. Q_tot(ν) is held as an :class:`OrbitHeatLoad`:
 
 The optics-free part of all this, a :class:`LoadGeometry` (per face, W per unit α or
 ε), is what the β sweeps compute once per β and reuse for every surface finish.
-:func:`load_geometry` also keeps the last :data:`GEOMETRY_CACHE_SIZE` nadir-pointing
-geometries it built, keyed by everything they depend on (face areas and normals,
-radius, β, albedo samples, environment), so a second sweep with another finish on the
+:func:`load_geometry` also keeps the last :data:`GEOMETRY_CACHE_SIZE` geometries it
+built, keyed by everything they depend on (face areas and normals, radius, β, albedo
+samples, environment; the attitude, and the face kept on the Sun), so a second sweep with another finish on the
 same orbit, as an explorer's ε_u slider asks for, skips the geometry (about nine
 tenths of a sweep's time) and only solves. The arrays of a kept geometry are read-only;
 :func:`clear_geometry_cache` forgets them all.
@@ -336,23 +336,32 @@ def load_geometry(spacecraft, radius, beta, albedo_samples=ALBEDO_SAMPLES, envir
     on the orbit of radius ``radius`` (m) at ``beta`` (rad), the albedo sampled at
     ``albedo_samples`` anomalies, in ``environment`` (an
     :class:`~cubesat_thermal.environment.Environment`, default the paper's). Only the
-    spacecraft's face areas and normals are used. ``attitude`` "nadir" (default), "sun"
-    or "tumbling" (:func:`~cubesat_thermal.attitude.attitude_load_geometry`)."""
+    spacecraft's face areas and normals are used (and, Sun-pointing, which face its cells
+    keep on the Sun). ``attitude`` "nadir" (default), "sun" or "tumbling"
+    (:func:`~cubesat_thermal.attitude.attitude_load_geometry`). The geometry is kept (see
+    the module docstring)."""
     check_spacecraft(spacecraft)
     radius, beta = check_radius(radius), check_single_beta(beta)
     albedo_samples = check_albedo_samples(albedo_samples)
     environment = check_environment(environment)
-    if not (isinstance(attitude, str) and attitude == "nadir"):
-        from .attitude import attitude_load_geometry, is_nadir
-
-        if not is_nadir(attitude):
-            return attitude_load_geometry(spacecraft, radius, beta, albedo_samples, environment, attitude)
     key = (spacecraft.areas.tobytes(), spacecraft.normals.tobytes(), radius, beta, albedo_samples, environment)
+    turning = None
+    if not (isinstance(attitude, str) and attitude == "nadir"):
+        from .attitude import attitude_load_geometry, check_attitude
+
+        turning = check_attitude(attitude)
+        if turning.kind == "nadir":
+            turning = None
+        else:               # the Sun face may follow the cells (Attitude.sun_face_of): kept by its name
+            key += (turning.kind, turning.sun_face_of(spacecraft) if turning.kind == "sun" else None)
     kept = _GEOMETRIES.get(key)
     if kept is not None:
         _GEOMETRIES.move_to_end(key)
         return kept
-    geometry = _nadir_geometry(spacecraft, radius, beta, albedo_samples, environment)
+    if turning is None:
+        geometry = _nadir_geometry(spacecraft, radius, beta, albedo_samples, environment)
+    else:
+        geometry = attitude_load_geometry(spacecraft, radius, beta, albedo_samples, environment, turning)
     for value in vars(geometry).values():
         if isinstance(value, np.ndarray):
             value.flags.writeable = False
