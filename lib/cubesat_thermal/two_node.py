@@ -190,6 +190,21 @@ def _jacobian(ts, tc, c_s, c_c, g, sr, sa):
     return jac
 
 
+def _radau_combination(f):
+    """Σ_i a_ji f_i over the stages of ``f`` (..., 3, c), as ``einsum("ji,...ic->...jc")``
+    sums it (the same terms in the same order), without einsum's overhead on many small
+    stacks."""
+    a = RADAU_MATRIX
+    return (a[:, 0, None] * f[..., None, 0, :] + a[:, 1, None] * f[..., None, 1, :]
+            + a[:, 2, None] * f[..., None, 2, :])
+
+
+def _times_vector(m, v):
+    """m @ v for stacks of n × 2 matrices ``m`` (..., n, 2) and 2-vectors ``v`` (..., 2),
+    as ``einsum("...ij,...j->...i")`` sums it, term by term."""
+    return m[..., 0] * v[..., None, 0] + m[..., 1] * v[..., None, 1]
+
+
 def _collocation(h, q, c_s, c_c, g, sr, sa, guess, tolerance=1e-7, max_iterations=40, p=0.0):
     """Periodic Radau IIA collocation of the two-node equations by Newton's method.
 
@@ -212,7 +227,7 @@ def _collocation(h, q, c_s, c_c, g, sr, sa, guess, tolerance=1e-7, max_iteration
     previous = np.inf
     for _ in range(max_iterations):
         f = _rates(stages[..., 0], stages[..., 1], q, c_s, c_c, g, sr, sa, p)  # (..., N, 3, 2)
-        residual = stages - x[..., None, :] - hh * np.einsum("ji,...ic->...jc", RADAU_MATRIX, f)
+        residual = stages - x[..., None, :] - hh * _radau_combination(f)
         jac = _jacobian(stages[..., 0], stages[..., 1], c_s, c_c, g, sr, sa)   # (..., N, 3, 2, 2)
         # M = I − h (a_ji J_i) as a 6 × 6 block matrix, rows (j, node), columns (i, node).
         blocks = RADAU_MATRIX[:, :, None, None] * jac[..., None, :, :, :]     # (..., N, 3, 3, 2, 2)
@@ -221,7 +236,7 @@ def _collocation(h, q, c_s, c_c, g, sr, sa, guess, tolerance=1e-7, max_iteration
         solved = np.linalg.solve(m, rhs)                                    # (..., N, 6, 3)
         gain, offset = solved[..., :2], solved[..., 2]
         dx = periodic_affine_recurrence(gain[..., 4:, :], offset[..., 4:])
-        d_stages = (np.einsum("...ij,...j->...i", gain, dx) + offset).reshape(shape + (3, 2))
+        d_stages = (_times_vector(gain, dx) + offset).reshape(shape + (3, 2))
         stages += d_stages
         x += dx
         size = max(np.abs(dx).max(), np.abs(d_stages).max())
@@ -247,9 +262,11 @@ def _cubic_extremes(coefficients):
     return cubic_extremes(np.moveaxis(coefficients, -1, -3))
 
 
-def _solve(loads, effective_area, parameters, steps, powers=None):
+def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=None):
     """Collocate every load (one per β) at once, with the components dissipating
-    ``powers`` (see :func:`_stage_arrays`). Returns the step starts and lengths (B, n)
+    ``powers`` (see :func:`_stage_arrays`); ``stage_cache`` (a dict, or None) keeps the
+    stage arrays of these loads and powers per step count, which do not depend on the
+    parameters. Returns the step starts and lengths (B, n)
     rad and s, the step-start temperatures (B, n, 2), the stages (B, n, 3, 2), Q0 (B,),
     T0 (B,) and the orbit-mean internal power (B,), W."""
     c_s, c_c, g, r = parameters
@@ -263,7 +280,12 @@ def _solve(loads, effective_area, parameters, steps, powers=None):
     # At least 8 steps per radiative time constant of the shell alone, C_s/(4σ(A_eff + A_r ε_r)T0³).
     tau = c_s / (4.0 * (sa + sr) * np.min(t0) ** 3)
     steps = refined_steps(steps, period, tau, f"radius {orbit.radius:g} m and shell_heat_capacity {c_s:g} J/K")
-    start, width, q, p = _stage_arrays(loads, steps, powers)
+    if stage_cache is None:
+        start, width, q, p = _stage_arrays(loads, steps, powers)
+    else:
+        if steps not in stage_cache:
+            stage_cache[steps] = _stage_arrays(loads, steps, powers)
+        start, width, q, p = stage_cache[steps]
     h = width / omega
     x, stages = _collocation(h, q, c_s, c_c, g, sr, sa, t0, p=p)
     if powers is not None:                   # the mean the collocation integrates
@@ -437,8 +459,8 @@ class TwoNodeExtremes:
     component_mean: np.ndarray
 
 
-def _sweep(loads, betas, effective_area, parameters, steps, powers=None):
-    _, _, h, x, stages, _, _, _ = _solve(loads, effective_area, parameters, steps, powers)
+def _sweep(loads, betas, effective_area, parameters, steps, powers=None, stage_cache=None):
+    _, _, h, x, stages, _, _, _ = _solve(loads, effective_area, parameters, steps, powers, stage_cache)
     period = loads[0].period
     lows, highs = _cubic_extremes(_cubic_coefficients(x, stages))            # (B, 2)
     lows, highs = lows.T, highs.T
@@ -496,7 +518,7 @@ class TwoNodeYear:
     dissipate at each (``powers``, None for none; see :func:`two_node_year`). The loads
     depend on the surface optics and the orbit but not on the insulation, so
     :meth:`extremes` can be called for many couplings at the cost of the collocation
-    alone."""
+    alone (the loads at the collocation nodes are kept after the first call)."""
 
     spacecraft: Spacecraft
     radius: float
@@ -506,6 +528,7 @@ class TwoNodeYear:
     loads: tuple
     powers: tuple = None
     signed: bool = False
+    _stages: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def extremes(self, shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling, *,
                  steps=PERIODIC_STEPS):
@@ -514,7 +537,7 @@ class TwoNodeYear:
         sides differ) by linear interpolation."""
         parameters = _check_parameters(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
         sweep = _sweep(self.loads, self.grid, self.spacecraft.a_eff, parameters, check_steps(steps),
-                       None if self.powers is None else list(self.powers))
+                       None if self.powers is None else list(self.powers), self._stages)
 
         def read(values):
             return sweep_at_beta(self.grid, values, self.beta, self.signed)

@@ -19,7 +19,8 @@ over it (matplotlib's blitting). The kept picture is drawn again whenever an axi
 limits or anything not named changes (a text, a line's data, a patch's outline, the
 number of artists), so a title, a legend entry or a rescaled axis is never stale, and an
 artist left unnamed only costs a full draw when it moves. Animated artists are drawn
-above the static ones, in their own z-order. Outside :meth:`~LiveFigure.png` nothing is
+above the static ones, in their own z-order, and a legend that lies over the data of
+their axes above them all, as in a whole draw. Outside :meth:`~LiveFigure.png` nothing is
 animated, so the same figure saved or displayed by other means is drawn whole.
 
 >>> import numpy as np
@@ -54,7 +55,7 @@ from PIL import Image
 
 from .style import style_axes
 
-__all__ = ["LIVE_DPI", "LiveFigure", "RedrawLive", "redraw", "rounded_limits", "set_band"]
+__all__ = ["LIVE_DPI", "LiveFigure", "RedrawLive", "emptiest_place", "redraw", "rounded_limits", "set_band"]
 
 #: Pixels per inch of an explorer's figure: modest, so a frame renders and travels fast.
 LIVE_DPI = 88
@@ -84,6 +85,17 @@ class LiveFigure:
         self._animated.extend(a for a in artists if a not in self._animated)
         self._animated.sort(key=lambda a: a.get_zorder())
         return artists[0] if artists else None
+
+    def _moving(self):
+        """The artists drawn over the kept picture: those named by :meth:`animate`, and
+        the legend of any axes they are drawn in, where that legend overlaps the axes (so
+        a curve passes under the legend, as in a whole draw), all in z-order."""
+        renderer = self.figure.canvas.get_renderer()
+        holders = {id(a.axes) for a in self._animated if a.axes is not None}
+        legends = [ax.get_legend() for ax in self.figure.axes if id(ax) in holders and ax.get_legend() is not None]
+        over = [leg for leg in legends if leg not in self._animated
+                and leg.get_window_extent(renderer).overlaps(leg.axes.bbox)]
+        return sorted(self._animated + over, key=lambda a: a.get_zorder())
 
     def _static_key(self):
         """What the kept static picture depends on, beyond the artists named by
@@ -128,21 +140,23 @@ class LiveFigure:
         if not self._animated:
             canvas.draw()
         else:
-            for artist in self._animated:
+            moving = self._moving()
+            for artist in moving:
                 artist.set_animated(True)
             try:
                 key = self._static_key()
                 if self._background is None or key != self._background_key:
                     canvas.draw()                              # everything but the animated artists
                     self._background = canvas.copy_from_bbox(self.figure.bbox)
-                    self._background_key = key
+                    # as drawn: a rescaled axis gets its new tick labels only in the draw
+                    self._background_key = self._static_key()
                 else:
                     canvas.restore_region(self._background)
-                for artist in self._animated:
+                for artist in moving:
                     if artist.get_visible():
                         self.figure.draw_artist(artist)
             finally:
-                for artist in self._animated:
+                for artist in moving:
                     artist.set_animated(False)
         width, height = canvas.get_width_height()
         image = Image.frombuffer("RGBA", (width, height), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
@@ -211,6 +225,25 @@ def set_band(patch, start, stop):
         xy = np.asarray(patch.get_xy(), dtype=float)
         xy[:, 0] = [start, start, stop, stop, start][:len(xy)]
         patch.set_xy(xy)
+
+
+def emptiest_place(ax, lines, places, current=None):
+    """A fixed rule in place of matplotlib's ``loc="best"`` for a legend drawn with the
+    static picture: of ``places`` ((loc, (x0, x1, y0, y1)) in axes fraction, in order of
+    preference), the one whose box holds the fewest points of ``lines`` (Line2D) at the
+    axes' current limits; the ``current`` place is kept while none holds fewer by more
+    than a tenth of the points. The
+    legend then moves only when the choice changes (make it again then: a new legend
+    redraws the static picture)."""
+    x = np.concatenate([np.asarray(line.get_xdata(), dtype=float) for line in lines])
+    y = np.concatenate([np.asarray(line.get_ydata(), dtype=float) for line in lines])
+    (x_low, x_high), (y_low, y_high) = ax.get_xlim(), ax.get_ylim()
+    fx, fy = (x - x_low) / (x_high - x_low), (y - y_low) / (y_high - y_low)
+    counts = {loc: np.count_nonzero((fx >= x0) & (fx <= x1) & (fy >= y0) & (fy <= y1))
+              for loc, (x0, x1, y0, y1) in places}
+    best = min(counts, key=lambda loc: counts[loc])           # the first of the fewest
+    slack = 0.1 * x.size                                      # so that a small move keeps the legend
+    return current if current in counts and counts[current] <= counts[best] + slack else best
 
 
 class RedrawLive(LiveFigure):
