@@ -18,6 +18,8 @@ MOVES = {
     "FourierExplorer": [("n_modes", 4), ("n_modes", 5), ("beta", 75.0), ("altitude", 1400.0)],
     "ExtremesExplorer": [("eps_u", 0.06), ("eps_u", 0.07), ("raan", 120.0), ("launch_day", 200),
                          ("power", "harvested")],
+    "AlbedoExplorer": [("true_anomaly", 81.0), ("true_anomaly", 95.0), ("true_anomaly", 180.0), ("altitude", 733.0),
+                       ("altitude", 1500.0), ("beta", 40.0), ("beta", 41.0), ("alpha_u", 0.3)],
 }
 
 

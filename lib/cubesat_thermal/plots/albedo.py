@@ -15,12 +15,15 @@ The cap geometry (θ_M, the Sun's zenith and azimuth, the terminator) comes from
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.collections import PolyCollection
+from matplotlib.patches import Rectangle
 
 from ..earth_cap import cap_half_angle, lit_regime, lit_regime_edges, sun_zenith_azimuth, terminator_azimuth
 from ..fluxes import face_normals_local, heat_loads
 from ..orbit import sun_direction_local
 from ..spacecraft import libertad2
 from ..viewfactors import albedo_view_factor
+from .live import LiveFigure, rounded_limits
 from .style import (
     ECLIPSE_COLOR,
     FACE_COLORS,
@@ -34,7 +37,7 @@ from .style import (
 )
 
 __all__ = [
-    "draw_albedo_panels",
+    "AlbedoLive",
     "draw_integration_region", "integration_region_figure", "albedo_view_factor_figure",
     "solar_and_albedo_figure", "albedo_faces_figure", "albedo_beta_figure",
 ]
@@ -45,11 +48,11 @@ DARK_GREY = SHADOW_COLOR
 BOTTOM = np.array([0.0, 0.0, -1.0])
 
 
-def draw_integration_region(ax, true_anomaly, radius, beta=0.0, polar=False, legend=True):
-    """Shade the region of Eq 24 on ``ax``: the cap θ ≤ θ_M lit (light grey, integrated)
-    and the part the night side invades (dark grey, excluded), bounded by the terminator
-    curves φ_a(θ) and φ_b(θ) = 2π − φ_a(θ) (about the Sun's azimuth φ_s). In the (θ, φ)
-    plane (degrees) by default; on a polar axes (angle φ, radius θ) with ``polar``."""
+def _region(true_anomaly, radius, beta):
+    """The geometry of Eq 24's region for ν and β (rad) at orbit radius R (m): θ_M, the
+    edge |π/2 − ζ| (rad), the polar angles θ (deg), the terminator's bounds of the dark
+    arc on each ring φ_s + φ_a … φ_s + 2π − φ_a (rad), the rings with a dark arc, the
+    rings the terminator crosses, and the cap's regime."""
     theta_m = cap_half_angle(radius)
     zeta, phi_s = sun_zenith_azimuth(true_anomaly, beta)
     edge = abs(np.pi / 2 - zeta)
@@ -59,8 +62,39 @@ def draw_integration_region(ax, true_anomaly, radius, beta=0.0, polar=False, leg
     # dark region that wraps through φ = 0 shows on both edges of the [0, 2π] strip.
     lower, upper = phi_s + phi_a, phi_s + 2 * np.pi - phi_a
     dark = phi_a < np.pi
-    regime = lit_regime(zeta, radius)
-    td = np.degrees(theta)
+    return theta_m, edge, np.degrees(theta), lower, upper, dark, phi_a > 0, lit_regime(zeta, radius)
+
+
+def _edge_label(true_anomaly, beta, edge):
+    """The annotation of the line θ = |π/2 − ζ| (rad ``edge``): its name in ν at β = 0."""
+    if beta == 0:
+        nu = np.mod(true_anomaly, 2 * np.pi)
+        name = {0: r"\pi/2 - \nu", 1: r"\nu - \pi/2", 2: r"3\pi/2 - \nu", 3: r"\nu - 3\pi/2"}[
+            min(int(nu // (np.pi / 2)), 3)]
+    else:
+        name = r"|\pi/2 - \zeta|"
+    return rf"$\theta = {name}$"
+
+
+def _label_flat_region(ax, theta_m):
+    """Limits, ticks and labels of the (θ, φ) plane of Eq 24's region."""
+    ax.set_xlim(0, np.degrees(theta_m))
+    ax.set_ylim(0, 360)
+    ax.set_yticks(np.arange(0, 361, 90))
+    ax.set_xlabel(r"polar angle $\theta$ from the zenith (°)")
+    ax.set_ylabel(r"azimuth $\varphi$ from $\hat{e}'_1$ (°)")
+
+
+def _shows_edge(edge, theta_m, regime):
+    return 0 < edge < theta_m and regime == "partly lit"
+
+
+def draw_integration_region(ax, true_anomaly, radius, beta=0.0, polar=False, legend=True):
+    """Shade the region of Eq 24 on ``ax``: the cap θ ≤ θ_M lit (light grey, integrated)
+    and the part the night side invades (dark grey, excluded), bounded by the terminator
+    curves φ_a(θ) and φ_b(θ) = 2π − φ_a(θ) (about the Sun's azimuth φ_s). In the (θ, φ)
+    plane (degrees) by default; on a polar axes (angle φ, radius θ) with ``polar``."""
+    theta_m, edge, td, lower, upper, dark, crossed, regime = _region(true_anomaly, radius, beta)
     if polar:
         ring = np.linspace(0, 2 * np.pi, 361)
         ax.fill(ring, np.full_like(ring, np.degrees(theta_m)), color=LIT_GREY, lw=0, label="lit: integrated")
@@ -75,11 +109,11 @@ def draw_integration_region(ax, true_anomaly, radius, beta=0.0, polar=False, leg
             angles = np.concatenate([lo, rim, hi[::-1]])
             radii = np.concatenate([t, np.full_like(rim, np.degrees(theta_m)), t[::-1]])
             ax.fill(angles, radii, color=DARK_GREY, lw=0, label="dark: excluded")
-            cut = phi_a[dark] > 0                 # rings the terminator crosses
+            cut = crossed[dark]                   # rings the terminator crosses
             ax.plot(lo[cut], t[cut], color="k", lw=1.0)
             ax.plot(hi[cut], t[cut], color="k", lw=1.0, ls="--")
         else:
-            cut = dark & (phi_a > 0)                  # rings the terminator crosses
+            cut = dark & crossed                      # rings the terminator crosses
             for shift in (-2 * np.pi, 0.0, 2 * np.pi):
                 ax.fill_between(td, np.degrees(lower + shift), np.degrees(upper + shift), where=dark,
                                 color=DARK_GREY, lw=0, label=None if shown_dark else "dark: excluded")
@@ -99,21 +133,11 @@ def draw_integration_region(ax, true_anomaly, radius, beta=0.0, polar=False, leg
         ax.set_rlabel_position(100)
         ax.set_title(r"cap seen from above: angle $\varphi$, radius $\theta$", fontsize=9, pad=10)
     else:
-        ax.set_xlim(0, np.degrees(theta_m))
-        ax.set_ylim(0, 360)
-        ax.set_yticks(np.arange(0, 361, 90))
-        ax.set_xlabel(r"polar angle $\theta$ from the zenith (°)")
-        ax.set_ylabel(r"azimuth $\varphi$ from $\hat{e}'_1$ (°)")
-        if 0 < edge < theta_m and regime == "partly lit":
-            if beta == 0:
-                nu = np.mod(true_anomaly, 2 * np.pi)
-                name = {0: r"\pi/2 - \nu", 1: r"\nu - \pi/2", 2: r"3\pi/2 - \nu", 3: r"\nu - 3\pi/2"}[
-                    min(int(nu // (np.pi / 2)), 3)]
-            else:
-                name = r"|\pi/2 - \zeta|"
+        _label_flat_region(ax, theta_m)
+        if _shows_edge(edge, theta_m, regime):
             ax.axvline(np.degrees(edge), color="k", lw=0.6, ls=":")
             right = edge > theta_m / 2
-            ax.annotate(rf"$\theta = {name}$", (np.degrees(edge), 8), xytext=(-3 if right else 3, 0),
+            ax.annotate(_edge_label(true_anomaly, beta, edge), (np.degrees(edge), 8), xytext=(-3 if right else 3, 0),
                         textcoords="offset points", fontsize=8, ha="right" if right else "left")
         if legend:
             ax.legend(loc="upper left", fontsize=7, frameon=True, framealpha=0.9)
@@ -219,25 +243,78 @@ def albedo_beta_figure(spacecraft, radius, betas, step_deg=1.0):
 
 
 
-def draw_albedo_panels(axes, true_anomaly, radius, beta, orbit_true_anomaly, orbit_view_factors, view_factors,
-                       face_names, regime):
-    """The chapter 04 explorer's panels: the integration region of Eq 24 at ``true_anomaly``
-    (rad; Fig 6) on ``axes[0]``, and F̃_iE(ν) over the orbit (``orbit_true_anomaly`` rad,
-    ``orbit_view_factors`` (n, 6)) with the current ν and its six ``view_factors``
-    marked (Fig 7) on ``axes[1]``; ``radius`` m, ``beta`` rad, ``regime`` the cap's."""
-    region, curve = axes
-    draw_integration_region(region, true_anomaly, radius, beta, legend=False)
-    region.set_title(f"region of Eq 24 (Fig 6): cap {regime}")
-    nu_deg = np.degrees(orbit_true_anomaly)
-    here = np.degrees(true_anomaly)
-    for i, name in enumerate(face_names):
-        curve.plot(nu_deg, orbit_view_factors[:, i], color=FACE_COLORS[name], lw=2.2 if name == "bottom" else 1.2,
-                   label=f"{i + 1} {name}")
-        curve.plot(here, view_factors[i], "o", color=FACE_COLORS[name], ms=4)
-    curve.axvline(here, color="k", lw=0.8, ls=":")
-    degree_axis(curve)
-    curve.set_ylim(bottom=0)
-    curve.set_ylabel(r"albedo view factor $\tilde F_{iE}$ (–)")
-    curve.set_title(rf"$\tilde F_{{iE}}(\nu)$ at $\beta$ = {np.degrees(beta):.0f}° (Fig 7)")
-    curve.legend(loc="upper center", ncol=3, fontsize=7)
-    return axes
+def _runs(mask):
+    """(start, stop) index pairs of the runs of True in ``mask``."""
+    edges = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    return zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1))
+
+
+class AlbedoLive(LiveFigure):
+    """The chapter 04 explorer's figure, built once and updated: the integration region of
+    Eq 24 at ν (Fig 6) on the left (the θ axis out to the whole degree past θ_M, so that
+    a small change of altitude keeps it), F̃_iE(ν) over the orbit for every face with the
+    current ν and its six view factors marked (Fig 7) on the right."""
+
+    def __init__(self, face_names):
+        super().__init__((9.5, 3.6), ncols=2, gridspec_kw={"width_ratios": [1.0, 1.3]})
+        region, curve = self.axes
+        self.face_names = list(face_names)
+        # The lit cap: 0 … θ_M by 0 … 360°, on an axis out to whole degrees past θ_M.
+        self.cap = region.add_patch(Rectangle((0, 0), 1, 1, transform=region.get_xaxis_transform(), color=LIT_GREY,
+                                              lw=0, zorder=1))
+        self.dark = region.add_collection(PolyCollection([], color=DARK_GREY, lw=0, zorder=1))
+        self.terminators = [region.plot([], [], color="k", lw=1.0, ls=ls)[0]
+                            for _ in range(3) for ls in ("-", "--")]
+        self.edge_line = region.axvline(0.0, color="k", lw=0.6, ls=":")
+        self.edge_text = region.annotate("", (0.0, 8), xytext=(3, 0), textcoords="offset points", fontsize=8)
+        region.set_yticks(np.arange(0, 361, 90))
+        region.set_ylim(0, 360)
+        region.set_xlabel(r"polar angle $\theta$ from the zenith (°)")
+        region.set_ylabel(r"azimuth $\varphi$ from $\hat{e}'_1$ (°)")
+        region.title.set_text("region of Eq 24 (Fig 6): cap partly lit")
+        self.curves = [curve.plot([], [], color=FACE_COLORS[name], lw=2.2 if name == "bottom" else 1.2,
+                                  label=f"{i + 1} {name}")[0] for i, name in enumerate(self.face_names)]
+        self.marks = [curve.plot([], [], "o", color=FACE_COLORS[name], ms=4)[0] for name in self.face_names]
+        self.here = curve.axvline(0.0, color="k", lw=0.8, ls=":")
+        degree_axis(curve)
+        curve.set_ylabel(r"albedo view factor $\tilde F_{iE}$ (–)")
+        curve.title.set_text(r"$\tilde F_{iE}(\nu)$ at $\beta$ = −90° (Fig 7)")
+        self.legend = curve.legend(loc="upper center", ncol=3, fontsize=7)
+        # The curves move with the orbit, so they (and the legend over them) are drawn each frame.
+        self.animate(self.cap, self.dark, *self.terminators, self.edge_line, self.edge_text, region.title,
+                     *self.curves, *self.marks, self.here, self.legend, curve.title)
+
+    def update(self, true_anomaly, radius, beta, orbit_true_anomaly, orbit_view_factors, view_factors):
+        """ν, β rad, orbit radius m; F̃_iE over the orbit (``orbit_true_anomaly`` rad, (n, 6)) and at ν (6,)."""
+        region, curve = self.axes
+        theta_m, edge, td, lower, upper, dark, crossed, regime = _region(true_anomaly, radius, beta)
+        polygons, cut = [], dark & crossed
+        for shift in (-2 * np.pi, 0.0, 2 * np.pi):
+            lo, hi = np.degrees(lower + shift), np.degrees(upper + shift)
+            for i, j in _runs(dark):
+                polygons.append(np.column_stack([np.concatenate([td[i:j], td[i:j][::-1]]),
+                                                 np.concatenate([hi[i:j], lo[i:j][::-1]])]))
+        self.dark.set_verts(polygons)
+        for n, shift in enumerate((-2 * np.pi, 0.0, 2 * np.pi)):
+            self.terminators[2 * n].set_data(td[cut], np.degrees(lower + shift)[cut])
+            self.terminators[2 * n + 1].set_data(td[cut], np.degrees(upper + shift)[cut])
+        shown = _shows_edge(edge, theta_m, regime)
+        self.edge_line.set_visible(shown)
+        self.edge_text.set_visible(shown)
+        if shown:
+            right = edge > theta_m / 2
+            self.edge_line.set_xdata([np.degrees(edge)] * 2)
+            self.edge_text.xy = (np.degrees(edge), 8)
+            self.edge_text.set_position((-3 if right else 3, 0))
+            self.edge_text.set_horizontalalignment("right" if right else "left")
+            self.edge_text.set_text(_edge_label(true_anomaly, beta, edge))
+        self.cap.set_width(np.degrees(theta_m))
+        region.set_xlim(0, np.ceil(np.degrees(theta_m)))
+        region.title.set_text(f"region of Eq 24 (Fig 6): cap {regime}")
+        nu_deg, here = np.degrees(orbit_true_anomaly), np.degrees(true_anomaly)
+        for i, (line, mark) in enumerate(zip(self.curves, self.marks)):
+            line.set_data(nu_deg, orbit_view_factors[:, i])
+            mark.set_data([here], [view_factors[i]])
+        self.here.set_xdata([here] * 2)
+        curve.set_ylim(0.0, rounded_limits(0.0, float(np.max(orbit_view_factors)), 0.05, pad=0.05)[1])
+        curve.title.set_text(rf"$\tilde F_{{iE}}(\nu)$ at $\beta$ = {np.degrees(beta):.0f}° (Fig 7)")

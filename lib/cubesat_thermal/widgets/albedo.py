@@ -13,8 +13,7 @@ from .. import constants as k
 from ..earth_cap import cap_half_angle, lit_regime, sun_zenith_azimuth
 from ..fluxes import face_normals_local, heat_loads
 from ..orbit import sun_direction_local
-from ..plots.albedo import draw_albedo_panels
-from ..plots.live import RedrawLive
+from ..plots.albedo import AlbedoLive
 from ..spacecraft import libertad2
 from ..units import radius_from_altitude_km
 from ..viewfactors import albedo_view_factor
@@ -42,6 +41,7 @@ class AlbedoExplorer(Explorer):
         self._custom = spacecraft is not None
         alpha_u = float(self.spacecraft.face("front").absorptivity) if alpha_u is None else alpha_u
         self.normals = face_normals_local(self.spacecraft)       # fixed: velocity-nadir attitude
+        self._orbits = {}
         self.orbit_true_anomaly = np.radians(np.arange(0.0, 360.0 + orbit_step_deg / 2, orbit_step_deg))
         controls = {
             "true_anomaly": slider("true anomaly ν", true_anomaly, 0.0, 360.0, 1.0, "deg", ".0f"),
@@ -51,23 +51,40 @@ class AlbedoExplorer(Explorer):
         }
         super().__init__(controls, draw=draw)
 
+    def _orbit(self, radius, beta, alpha_u):
+        """F̃_iE (n, 6) and Q_alb (n,) W over the orbit, kept per orbit radius, β and α_u
+        (a move of ν alone solves only at ν)."""
+        key = (radius, beta, alpha_u)
+        if key not in self._orbits:
+            if len(self._orbits) > 64:
+                self._orbits.clear()
+            spacecraft = self._spacecraft(alpha_u)
+            sun = sun_direction_local(beta, self.orbit_true_anomaly)
+            factors = albedo_view_factor(self.normals[None, :, :], sun[:, None, :], radius)
+            albedo = heat_loads(spacecraft, radius, beta, self.orbit_true_anomaly).albedo.sum(axis=1)
+            self._orbits[key] = factors, albedo
+        return self._orbits[key]
+
+    def _spacecraft(self, alpha_u):
+        return self.spacecraft if self._custom else libertad2(alpha_u=alpha_u)
+
     def compute(self, true_anomaly, altitude, beta, alpha_u=k.BARE_ABSORPTIVITY):
         """A given ``spacecraft`` keeps its own optics; Libertad 2 takes ``alpha_u``."""
-        spacecraft = self.spacecraft if self._custom else libertad2(alpha_u=alpha_u)
+        spacecraft = self._spacecraft(alpha_u)
         radius = radius_from_altitude_km(altitude)
         beta = float(np.radians(beta))
         nu = float(np.radians(true_anomaly))
-        anomalies = np.concatenate([[nu], self.orbit_true_anomaly])
-        sun = sun_direction_local(beta, anomalies)
+        sun = sun_direction_local(beta, [nu])
         factors = albedo_view_factor(self.normals[None, :, :], sun[:, None, :], radius)
-        albedo = heat_loads(spacecraft, radius, beta, anomalies).albedo
+        albedo = heat_loads(spacecraft, radius, beta, [nu]).albedo
+        orbit_factors, orbit_albedo = self._orbit(radius, beta, float(alpha_u))
         zeta, _ = sun_zenith_azimuth(nu, beta)
         return {
             "alpha_u": float(alpha_u), "radius": radius, "beta": beta, "true_anomaly": nu,
             "theta_max": cap_half_angle(radius), "sun_zenith": zeta, "regime": lit_regime(zeta, radius),
             "view_factors": factors[0], "albedo_faces": albedo[0], "albedo": float(albedo[0].sum()),
-            "orbit_true_anomaly": self.orbit_true_anomaly, "orbit_view_factors": factors[1:],
-            "orbit_albedo": albedo[1:].sum(axis=1),
+            "orbit_true_anomaly": self.orbit_true_anomaly, "orbit_view_factors": orbit_factors,
+            "orbit_albedo": orbit_albedo,
         }
 
     def readout(self, state):
@@ -83,9 +100,8 @@ class AlbedoExplorer(Explorer):
                 f"{rows}</table>")
 
     def figure(self, state):
-        return RedrawLive((9.5, 3.6), draw_albedo_panels, ncols=2, gridspec_kw={"width_ratios": [1.0, 1.3]})
+        return AlbedoLive(self.spacecraft.face_names)
 
     def draw(self, state):
         self.live.update(state["true_anomaly"], state["radius"], state["beta"], state["orbit_true_anomaly"],
-                         state["orbit_view_factors"], state["view_factors"], self.spacecraft.face_names,
-                         state["regime"])
+                         state["orbit_view_factors"], state["view_factors"])
