@@ -20,6 +20,9 @@ MOVES = {
                          ("power", "harvested")],
     "AlbedoExplorer": [("true_anomaly", 81.0), ("true_anomaly", 95.0), ("true_anomaly", 180.0), ("altitude", 733.0),
                        ("altitude", 1500.0), ("beta", 40.0), ("beta", 41.0), ("alpha_u", 0.3)],
+    "LinearisationExplorer": [("eps_u", 0.06), ("eps_u", 0.07), ("eps_u", 0.5), ("heat_capacity", 930.0),
+                              ("heat_capacity", 300.0), ("beta", 30.0), ("beta", 80.0), ("altitude", 733.0),
+                              ("altitude", 1400.0)],
 }
 
 

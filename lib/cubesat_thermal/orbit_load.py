@@ -134,6 +134,11 @@ def solar_mean(coefficients, breakpoints):
 
 # ------------------------------------------------------------------- the load
 
+#: Albedo loads evaluated on at least this many anomalies are kept (the last few, by the
+#: hash of the anomalies and of the series): see :meth:`OrbitHeatLoad.albedo`.
+_KEPT_ALBEDO_SIZE = 2048
+_KEPT_ALBEDO = {}
+
 @dataclass(frozen=True)
 class OrbitHeatLoad:
     """Q_tot(ν) = Q_S + Q_alb + Q_E (Eq 3) of one spacecraft along one orbit, W.
@@ -180,10 +185,22 @@ class OrbitHeatLoad:
         return c[..., 0] + c[..., 1] * np.cos(nu) + c[..., 2] * np.sin(nu)
 
     def albedo(self, true_anomaly):
-        """Albedo load Q_alb(ν) (Eq 21), W, from its trigonometric interpolant."""
+        """Albedo load Q_alb(ν) (Eq 21), W, from its trigonometric interpolant. The last
+        few evaluations on many anomalies are kept (an explorer's move of C or ε leaves
+        the quadrature nodes and the albedo series as they were)."""
         nu = np.asarray(true_anomaly, dtype=float)
+        key = None
+        if nu.size >= _KEPT_ALBEDO_SIZE:
+            key = hash((nu.shape, nu.tobytes(), self.albedo_cosine.tobytes(), self.albedo_sine.tobytes()))
+            if key in _KEPT_ALBEDO:
+                return _KEPT_ALBEDO[key].copy()
         kn = nu[..., None] * np.arange(len(self.albedo_cosine))
-        return np.cos(kn) @ self.albedo_cosine + np.sin(kn) @ self.albedo_sine
+        albedo = np.cos(kn) @ self.albedo_cosine + np.sin(kn) @ self.albedo_sine
+        if key is not None:
+            if len(_KEPT_ALBEDO) >= 4:
+                del _KEPT_ALBEDO[next(iter(_KEPT_ALBEDO))]
+            _KEPT_ALBEDO[key] = albedo.copy()
+        return albedo
 
     def __call__(self, true_anomaly, piece=None):
         """Q_tot(ν) (Eq 3), W, for ν in rad (any shape)."""

@@ -16,13 +16,16 @@ Eq 31, :func:`~cubesat_thermal.linear.compare_linear`) and
 """
 
 import numpy as np
+from matplotlib.legend import Legend
 
 from .. import constants as k
+from ..orbit import eclipse_arc
 from ..units import minutes
-from .style import ECLIPSE_COLOR, PALETTE, SOURCE_COLORS, degree_axis, new_figure, shade_eclipse_arc
+from .live import LiveFigure, set_band
+from .style import ECLIPSE_COLOR, PALETTE, SOURCE_COLORS, degree_axis, new_figure
 
-__all__ = ["emission_tangent_figure",
-           "linear_vs_nonlinear_figure", "draw_linear_vs_nonlinear", "decay_figure", "linearisation_error_figure"]
+__all__ = ["emission_tangent_figure", "linear_vs_nonlinear_figure", "LinearVsNonlinearPanels", "LinearisationLive",
+           "decay_figure", "linearisation_error_figure"]
 
 NONLINEAR_COLOR = PALETTE["ink"]
 LINEAR_COLOR = PALETTE["blue"]
@@ -68,41 +71,91 @@ def emission_tangent_figure(effective_area, t0, swing=None, t_range=(200.0, 340.
 
 def linear_vs_nonlinear_figure(comparison, radius=k.ORBIT_RADIUS, beta=0.0):
     """The nonlinear and the linear periodic temperature, and their difference, on a
-    figure of its own: see :func:`draw_linear_vs_nonlinear`."""
+    figure of its own: see :class:`LinearVsNonlinearPanels`."""
     fig, axes = new_figure((7.0, 5.4), nrows=2, sharex=True, height_ratios=(2.2, 1.0))
-    draw_linear_vs_nonlinear(axes, comparison, radius, beta)
+    LinearVsNonlinearPanels(axes).update(comparison, radius, beta)
     return fig
 
 
-def draw_linear_vs_nonlinear(axes, comparison, radius=k.ORBIT_RADIUS, beta=0.0):
-    """The periodic temperature of the nonlinear Eq 1 (solid) and of the linear Eq 31
-    (dashed) over one orbit, against the true anomaly ν in degrees, with T0 (dotted)
-    and the eclipse shaded (top); their difference T_linear − T_nonlinear, K (bottom).
-    ``comparison`` a :class:`~cubesat_thermal.linear.LinearComparison`."""
-    c = comparison
-    nu = np.degrees(c.true_anomaly)
-    top, bottom = axes
-    for ax in (top, bottom):
-        shade_eclipse_arc(ax, radius, beta, label="eclipse" if ax is top else None)
-    top.axhline(c.t0, color="0.45", lw=0.9, ls=":", label=rf"$T_0$ = {c.t0:.2f} K (Eq 28)")
-    top.plot(nu, c.nonlinear, color=NONLINEAR_COLOR, lw=1.8, label=r"nonlinear, Eq 1")
-    top.plot(nu, c.linear, color=LINEAR_COLOR, lw=1.6, ls="--", label=r"linear, Eq 31 ($T_0 + T^*$)")
-    top.set_ylabel(r"$T$ (K)")
-    top.legend(loc="upper right", fontsize=9, ncols=2)
-    low, high = min(c.nonlinear.min(), c.linear.min()), max(c.nonlinear.max(), c.linear.max())
-    pad = 0.08 * (high - low)
-    top.set_ylim(low - pad, high + 2.6 * pad)
-    bottom.axhline(0.0, color="0.45", lw=0.8)
-    bottom.plot(nu, c.difference, color=DIFFERENCE_COLOR, lw=1.6,
-                label=r"$T_{linear} - T_{nonlinear}$")
-    mean = float(np.trapezoid(c.difference, c.time) / c.periodic.period)
-    bottom.axhline(mean, color=DIFFERENCE_COLOR, lw=0.9, ls=":", label=f"orbit mean {mean:.3f} K")
-    bottom.set_ylabel("difference (K)")
-    bottom.legend(loc="upper right", fontsize=9, ncols=2)
-    span = max(abs(c.difference).max(), 0.05)
-    bottom.set_ylim(min(-0.1 * span, c.difference.min() - 0.1 * span), 1.45 * max(span, c.difference.max()))
-    degree_axis(bottom)
-    return axes
+def _snapped(low, high, kept=None):
+    """``low`` … ``high`` out to whole multiples of a unit of a twentieth to a fiftieth of
+    the span, one unit more on each side, or the ``kept`` limits while they hold the
+    range and it fills seven tenths of them: a small change keeps the axis."""
+    if kept is not None and kept[0] <= low and high <= kept[1] and high - low >= 0.7 * (kept[1] - kept[0]):
+        return kept
+    unit = 10.0 ** np.floor(np.log10(max(high - low, 1e-9))) / 5.0
+    return float((np.floor(low / unit) - 1) * unit), float((np.ceil(high / unit) + 1) * unit)
+
+
+class LinearVsNonlinearPanels:
+    """Two axes (``axes``, sharing x) drawn once and updated: the periodic temperature of
+    the nonlinear Eq 1 (solid) and of the linear Eq 31 (dashed) over one orbit, against
+    ν in degrees, with T0 (dotted, its value written in the panel) and the eclipse
+    shaded (top); their difference T_linear − T_nonlinear, K, with its orbit mean
+    (bottom). ``snap`` rounds the y limits out (a steady axis for an explorer)."""
+
+    def __init__(self, axes, snap=False):
+        top, bottom = axes
+        self.axes, self.snap, self.updated = axes, snap, False
+        self.bands = [ax.axvspan(0.0, 1.0, color=ECLIPSE_COLOR, zorder=0, lw=0, label="eclipse" if ax is top else None)
+                      for ax in (top, bottom)]
+        self.t0 = top.axhline(0.0, color="0.45", lw=0.9, ls=":", label=r"$T_0$ (Eq 28)")
+        self.nonlinear, = top.plot([], [], color=NONLINEAR_COLOR, lw=1.8, label=r"nonlinear, Eq 1")
+        self.linear, = top.plot([], [], color=LINEAR_COLOR, lw=1.6, ls="--", label=r"linear, Eq 31 ($T_0 + T^*$)")
+        top.set_ylabel(r"$T$ (K)")
+        box = dict(fc="white", ec="none", alpha=0.8, pad=1.5)
+        self.t0_text = top.text(0.01, 0.97, r"$T_0$ = 000.00 K (Eq 28)", transform=top.transAxes, ha="left",
+                                va="top", fontsize=9, bbox=box)
+        self.zero = bottom.axhline(0.0, color="0.45", lw=0.8)
+        self.difference, = bottom.plot([], [], color=DIFFERENCE_COLOR, lw=1.6, label=r"$T_{linear} - T_{nonlinear}$")
+        self.mean = bottom.axhline(0.0, color=DIFFERENCE_COLOR, lw=0.9, ls=":", label="orbit mean")
+        self.mean_text = bottom.text(0.01, 0.95, "orbit mean 0.000 K", transform=bottom.transAxes, ha="left",
+                                     va="top", fontsize=9, bbox=box)
+        bottom.set_ylabel("difference (K)")
+        self.bottom_legend = bottom.legend(loc="upper right", fontsize=9, ncols=2)
+        degree_axis(bottom)
+        self.eclipse = None
+        self._legend(True)
+        # What moves, and what a moving band covers (the zero line, the legends).
+        self.moving = (*self.bands, self.t0, self.nonlinear, self.linear, self.t0_text, self.difference, self.mean,
+                       self.mean_text, self.zero, self.bottom_legend)
+
+    def _legend(self, eclipse):
+        """The top legend, with an eclipse entry when the orbit has one."""
+        if eclipse != self.eclipse:
+            top = self.axes[0]
+            handles = ([self.bands[0]] if eclipse else []) + [self.t0, self.nonlinear, self.linear]
+            self.top_legend = top.legend(handles=handles, loc="upper right", fontsize=9, ncols=2)
+            self.eclipse = eclipse
+
+    def update(self, comparison, radius=k.ORBIT_RADIUS, beta=0.0):
+        """``comparison`` a :class:`~cubesat_thermal.linear.LinearComparison` on the orbit
+        of radius ``radius`` (m) at ``beta`` (rad)."""
+        c = comparison
+        top, bottom = self.axes
+        nu = np.degrees(c.true_anomaly)
+        arc = eclipse_arc(radius, beta)
+        for band in self.bands:
+            set_band(band, *((None, None) if arc is None else np.degrees(arc)))
+        self._legend(arc is not None)
+        self.t0.set_ydata([c.t0] * 2)
+        self.t0_text.set_text(rf"$T_0$ = {c.t0:.2f} K (Eq 28)")
+        self.nonlinear.set_data(nu, c.nonlinear)
+        self.linear.set_data(nu, c.linear)
+        low, high = min(c.nonlinear.min(), c.linear.min()), max(c.nonlinear.max(), c.linear.max())
+        pad = 0.08 * (high - low)
+        def limits(ax, low, high):
+            return _snapped(low, high, ax.get_ylim() if self.updated else None) if self.snap else (low, high)
+
+        top.set_ylim(*limits(top, low - pad, high + 2.6 * pad))
+        self.difference.set_data(nu, c.difference)
+        mean = float(np.trapezoid(c.difference, c.time) / c.periodic.period)
+        self.mean.set_ydata([mean] * 2)
+        self.mean_text.set_text(f"orbit mean {mean:.3f} K")
+        span = max(abs(c.difference).max(), 0.05)
+        bottom.set_ylim(*limits(bottom, min(-0.1 * span, c.difference.min() - 0.1 * span),
+                                1.45 * max(span, c.difference.max())))
+        self.updated = True
 
 
 def decay_figure(time, transient, periodic, period, time_constant, fitted_time_constant,
@@ -202,3 +255,21 @@ def linearisation_error_figure(capacities, by_capacity, emissivities, by_emissiv
     axes[0, 1].set_title(rf"$C$ = {paper[0]:g} J/K", fontsize=10)
     return fig
 
+
+
+class LinearisationLive(LiveFigure):
+    """The chapter 06 explorer's figure: :class:`LinearVsNonlinearPanels` on a live figure,
+    y limits snapped, the curves, bands and values drawn over the kept static picture."""
+
+    def __init__(self):
+        super().__init__((7.0, 5.4), nrows=2, sharex=True, height_ratios=(2.2, 1.0))
+        self.panels = LinearVsNonlinearPanels(self.axes, snap=True)
+        self.animate(*self.panels.moving, self.panels.top_legend)
+
+    def update(self, comparison, radius=k.ORBIT_RADIUS, beta=0.0):
+        """See :meth:`LinearVsNonlinearPanels.update`."""
+        self.panels.update(comparison, radius, beta)
+        legend = self.panels.top_legend                 # a new one when the eclipse comes or goes
+        if legend not in self._animated:
+            self._animated = [a for a in self._animated if not isinstance(a, Legend)]
+            self.animate(legend, self.panels.bottom_legend)

@@ -24,8 +24,7 @@ import numpy as np
 
 from .. import constants as k
 from ..linear import compare_linear, load_modes
-from ..plots.linearisation import draw_linear_vs_nonlinear
-from ..plots.live import RedrawLive
+from ..plots.linearisation import LinearisationLive
 from ..spacecraft import libertad2
 from ..units import altitude_km, celsius, minutes, radius_from_altitude_km
 from .base import Explorer, slider
@@ -103,7 +102,7 @@ class LinearisationExplorer(Explorer):
                 f"max |T*|/T<sub>0</sub> = {state['relative_deviation']:.3f}")
 
     def figure(self, state):
-        return RedrawLive((7.0, 5.4), draw_linear_vs_nonlinear, nrows=2, sharex=True, height_ratios=(2.2, 1.0))
+        return LinearisationLive()
 
     def draw(self, state):
         self.live.update(state["comparison"], state["radius"], state["beta"])
