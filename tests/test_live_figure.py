@@ -23,6 +23,8 @@ MOVES = {
     "LinearisationExplorer": [("eps_u", 0.06), ("eps_u", 0.07), ("eps_u", 0.5), ("heat_capacity", 930.0),
                               ("heat_capacity", 300.0), ("beta", 30.0), ("beta", 80.0), ("altitude", 733.0),
                               ("altitude", 1400.0)],
+    "EarthIRExplorer": [("altitude_km", 740.0), ("altitude_km", 741.0), ("altitude_km", 732.0), ("eps_u", 0.3),
+                        ("eps_u", 0.31), ("altitude_km", 1900.0), ("altitude_km", 200.0)],
 }
 
 

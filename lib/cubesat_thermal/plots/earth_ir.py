@@ -14,9 +14,10 @@ from matplotlib.patches import Arc, Circle, FancyArrowPatch, Patch
 from .. import constants as k
 from ..units import altitude_km
 from ..viewfactors import earth_ir_view_factor, ir_regime_edges
+from .live import LiveFigure, rounded_limits, set_band
 from .style import FACE_COLORS, PALETTE, SOURCE_COLORS, SQUARE, WIDE, degree_axis, new_figure
 
-__all__ = ["draw_earth_ir_panels", "lambert_geometry_figure", "view_factor_tilt_figure", "earth_ir_faces_figure",
+__all__ = ["EarthIRLive", "lambert_geometry_figure", "view_factor_tilt_figure", "earth_ir_faces_figure",
            "plot_view_factor_tilt", "plot_earth_ir_faces"]
 
 _VECTOR_COLOR = {"rho": PALETTE["ink"], "n_E": SOURCE_COLORS["earth_ir"], "n_i": PALETTE["blue"], "u3": "0.45"}
@@ -198,13 +199,71 @@ def earth_ir_faces_figure(face_names, columns, title=None):
     return fig
 
 
-def draw_earth_ir_panels(axes, face_names, columns, radius, paper_radius=k.ORBIT_RADIUS):
-    """The chapter 03 explorer's two panels: Q_E,i per face (``columns`` as in
-    :func:`plot_earth_ir_faces`) on ``axes[0]``, and F_iE against tilt on ``axes[1]`` for
-    the paper's orbit and, if different, the chosen ``radius`` (m), its regimes shaded."""
-    bars, curve = axes
-    plot_earth_ir_faces(bars, face_names, columns, legend_above=True)
-    bars.tick_params(axis="x", labelrotation=30)
-    radii = [paper_radius] + ([] if np.isclose(radius, paper_radius) else [radius])
-    plot_view_factor_tilt(curve, radii, paper_radius=paper_radius, shade_radius=radius, samples=361)
-    return axes
+class EarthIRLive(LiveFigure):
+    """The chapter 03 explorer's figure, built once (by :func:`plot_earth_ir_faces` and
+    :func:`plot_view_factor_tilt`) and updated: Q_E,i per face for the chosen orbit and
+    ε_u (the values written in the panel) beside the paper's case, and F_iE against tilt
+    for the paper's orbit and, if different, the chosen one, its regimes shaded."""
+
+    def __init__(self, face_names, paper_columns, paper_radius=k.ORBIT_RADIUS):
+        super().__init__((9.0, 3.6), ncols=2)
+        bars, curve = self.axes
+        self.paper_radius = float(paper_radius)
+        (paper_label, paper_q), = paper_columns.items()
+        plot_earth_ir_faces(bars, face_names, {"chosen orbit and ε_u": paper_q, paper_label: paper_q},
+                            legend_above=True)
+        bars.tick_params(axis="x", labelrotation=30)
+        self.bars = list(bars.containers[0])
+        self.bar_labels = list(bars.texts)
+        self.values = bars.text(0.99, 0.98, "0000 km, ε_u = 0.00", transform=bars.transAxes, ha="right", va="top",
+                                fontsize=8)
+        other = self.paper_radius + 100e3
+        plot_view_factor_tilt(curve, [self.paper_radius, other], paper_radius=self.paper_radius, shade_radius=other,
+                              samples=361)
+        self.bands, self.band_texts = list(curve.patches[:3]), list(curve.texts[:3])
+        paper_line, paper_dots, self.chosen, self.chosen_dots, self.continued, stars = curve.lines
+        self.chosen.set_label("chosen orbit")
+        self.tilt = self.chosen.get_xdata()
+        self.shown = None
+        self.animate(*self.bars, *self.bar_labels, self.values, *self.bands, *self.band_texts, paper_line, paper_dots,
+                     self.chosen, self.chosen_dots, self.continued, stars)
+
+    def _legend(self, shown):
+        """The right panel's legend, with the chosen orbit's curve when it is not the paper's."""
+        if shown != self.shown:
+            curve = self.axes[1]
+            old = curve.get_legend()
+            if old in self._animated:
+                self._animated.remove(old)
+            handles = [line for line in curve.lines if not line.get_label().startswith("_")
+                       and (shown or line is not self.chosen)]
+            self.animate(curve.legend(handles=handles, loc="upper right", bbox_to_anchor=(1.0, 0.86), fontsize=8,
+                                      frameon=False))
+            self.shown = shown
+
+    def update(self, altitude, eps_u, q_e, radius):
+        """``altitude`` km and ``eps_u`` of the chosen case, its six ``q_e`` W, orbit ``radius`` m."""
+        bars, curve = self.axes
+        for bar, label, q in zip(self.bars, self.bar_labels, q_e):
+            bar.set_height(q)
+            label.xy = (bar.get_x() + bar.get_width() / 2, q)
+            label.set_text(f"{q:.4f}")
+        self.values.set_text(f"{altitude:.0f} km, ε_u = {eps_u:.2f}")
+        top = max(float(np.max(q_e)), max(b.get_height() for b in bars.containers[1]))
+        bars.set_ylim(0.0, rounded_limits(0.0, 1.15 * top, 0.1, pad=0.0)[1])
+        first, second = np.degrees(ir_regime_edges(radius))
+        for band, text, (start, stop) in zip(self.bands, self.band_texts, ((0, first), (first, second), (second, 180))):
+            set_band(band, start, stop)
+            text.set_x(0.5 * (start + stop))
+        tilt = np.radians(self.tilt)
+        h = radius / k.EARTH_RADIUS
+        shown = not np.isclose(radius, self.paper_radius)
+        self.chosen.set_visible(shown)
+        self.chosen_dots.set_visible(shown)
+        self.chosen.set_ydata(earth_ir_view_factor(tilt, radius))
+        edges = np.array(ir_regime_edges(radius))
+        self.chosen_dots.set_data(np.degrees(edges), earth_ir_view_factor(edges, radius))
+        beyond = (tilt >= edges[0]) & (tilt <= np.pi / 2)
+        self.continued.set_data(np.degrees(tilt[beyond]), np.cos(tilt[beyond]) / h**2)
+        self.continued.set_color(self.chosen.get_color() if shown else SOURCE_COLORS["earth_ir"])
+        self._legend(shown)

@@ -17,8 +17,7 @@ import numpy as np
 
 from .. import constants as k
 from ..fluxes import face_tilts, heat_loads
-from ..plots.earth_ir import draw_earth_ir_panels
-from ..plots.live import RedrawLive
+from ..plots.earth_ir import EarthIRLive
 from ..spacecraft import libertad2
 from ..units import altitude_km, radius_from_altitude_km
 from ..viewfactors import earth_ir_view_factor
@@ -88,10 +87,8 @@ class EarthIRExplorer(Explorer):
         )
 
     def figure(self, state):
-        return RedrawLive((9.0, 3.6), draw_earth_ir_panels, ncols=2)
+        return EarthIRLive(state["face_names"], {
+            f"paper: {PAPER_ALTITUDE_KM:.0f} km, ε_u = {k.BARE_EMISSIVITY}": self.paper["q_e"]})
 
     def draw(self, state):
-        self.live.update(state["face_names"], {
-            f"{altitude_km(state['radius']):.0f} km, ε_u = {state['eps_u']:.2f}": state["q_e"],
-            f"paper: {PAPER_ALTITUDE_KM:.0f} km, ε_u = {k.BARE_EMISSIVITY}": self.paper["q_e"],
-        }, state["radius"])
+        self.live.update(altitude_km(state["radius"]), state["eps_u"], state["q_e"], state["radius"])
