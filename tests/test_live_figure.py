@@ -25,6 +25,7 @@ MOVES = {
                               ("altitude", 1400.0)],
     "EarthIRExplorer": [("altitude_km", 740.0), ("altitude_km", 741.0), ("altitude_km", 732.0), ("eps_u", 0.3),
                         ("eps_u", 0.31), ("altitude_km", 1900.0), ("altitude_km", 200.0)],
+    "OrbitExplorer": [("altitude", 733.0), ("altitude", 760.0), ("altitude", 1800.0), ("altitude", 20.0)],
 }
 
 

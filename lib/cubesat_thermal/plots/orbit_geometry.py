@@ -24,9 +24,10 @@ from .. import constants as k
 from ..orbit import orbit_summary
 from ..tables import altitude_table_rows
 from ..units import altitude_km, minutes
+from .live import LiveFigure
 from .style import EARTH_COLOR, ECLIPSE_COLOR, PALETTE, SHADOW_COLOR, SQUARE, SUN_COLOR, TALL, gecs_axes_3d, new_figure
 
-__all__ = ["orbit_frame_figure", "eclipse_figure", "draw_eclipse", "altitude_figure"]
+__all__ = ["orbit_frame_figure", "eclipse_figure", "draw_eclipse", "EclipseLive", "altitude_figure"]
 
 ORBIT_COLOR = PALETTE["ink"]
 BODY_COLOR = PALETTE["red"]
@@ -150,6 +151,10 @@ def eclipse_figure(radius=k.ORBIT_RADIUS, true_anomaly=None, frames_at=np.radian
     return fig
 
 
+#: Plot unit of Fig 3: 1000 km.
+_SCALE = 1e6
+
+
 def draw_eclipse(ax, radius=k.ORBIT_RADIUS, true_anomaly=None, frames_at=np.radians([150.0, 290.0])):
     """The paper's Fig 3: the orbit of radius R (m) seen from −û2 (û1 to the right, û3 up,
     the satellite moving counter-clockwise), to scale. Earth, the eclipse zone (Earth's
@@ -159,12 +164,36 @@ def draw_eclipse(ax, radius=k.ORBIT_RADIUS, true_anomaly=None, frames_at=np.radi
     true anomalies ``frames_at`` (rad). ``true_anomaly`` (rad) places the satellite;
     None puts it at ν = 40°. Axes in thousands of km.
     """
+    _frame_eclipse(ax, 1.42 * radius / _SCALE)
+    _sketch_eclipse(ax, radius, true_anomaly, frames_at)
+    ax.set_title(_eclipse_title(radius))
+    ax.legend(loc="lower left", fontsize=7, frameon=True, framealpha=0.9)
+    return ax
+
+
+def _frame_eclipse(ax, lim):
+    """Fig 3's axes: ±``lim`` (1000 km) both ways, equal aspect, no grid, labelled."""
+    ax.grid(False)
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_aspect("equal")
+    ax.set_xlabel(r"$X$ along $\hat{u}_1$ (1000 km)")
+    ax.set_ylabel(r"$Z$ along $\hat{u}_3$ (1000 km)")
+
+
+def _eclipse_title(radius):
+    s = orbit_summary(radius)
+    return (rf"$R$ = {s['radius'] / 1e3:.0f} km, $\xi$ = {np.degrees(s['xi']):.1f}°, "
+            rf"eclipse {minutes(s['eclipse_duration']):.1f} of {minutes(s['period']):.1f} min")
+
+
+def _sketch_eclipse(ax, radius, true_anomaly=None, frames_at=np.radians([150.0, 290.0]), lim=None):
+    """The drawing of :func:`draw_eclipse` (every artist but the axes' limits, labels, title
+    and legend), the eclipse zone out to ``lim`` (1000 km; by default 1.42 R)."""
     s = orbit_summary(radius)
     nu_sat = np.radians(40.0) if true_anomaly is None else float(true_anomaly)
-    scale = 1e6                                         # plot unit: 1000 km
-    re, r, xi = k.EARTH_RADIUS / scale, s["radius"] / scale, s["xi"]
-    lim = 1.42 * r
-    ax.grid(False)
+    re, r, xi = k.EARTH_RADIUS / _SCALE, s["radius"] / _SCALE, s["xi"]
+    lim = 1.42 * r if lim is None else lim
 
     # Eclipse zone: Earth's cylindrical shadow behind it (parallel sunlight).
     ax.fill_between([-lim, 0.0], -re, re, color=SHADOW_COLOR, alpha=0.55, lw=0, zorder=1,
@@ -211,16 +240,6 @@ def draw_eclipse(ax, radius=k.ORBIT_RADIUS, true_anomaly=None, frames_at=np.radi
     for nu in np.atleast_1d(frames_at):
         _body_axes(ax, nu, r, arrow, label=False)
 
-    ax.set_xlim(-lim, lim)
-    ax.set_ylim(-lim, lim)
-    ax.set_aspect("equal")
-    ax.set_xlabel(r"$X$ along $\hat{u}_1$ (1000 km)")
-    ax.set_ylabel(r"$Z$ along $\hat{u}_3$ (1000 km)")
-    ax.set_title(rf"$R$ = {s['radius'] / 1e3:.0f} km, $\xi$ = {np.degrees(xi):.1f}°, "
-                 rf"eclipse {minutes(s['eclipse_duration']):.1f} of {minutes(s['period']):.1f} min")
-    ax.legend(loc="lower left", fontsize=7, frameon=True, framealpha=0.9)
-    return ax
-
 
 # ---------------------------------------------------------------------------------
 # Not in the paper: ξ, P and the eclipse duration against altitude.
@@ -248,3 +267,33 @@ def altitude_figure(altitudes=None, band=(600e3, 900e3), mark=k.ORBIT_RADIUS):
     axes[-1].set_xlabel("orbit altitude above $R_E$ (km)")
     axes[-1].set_xlim(h[0], h[-1])
     return fig
+
+
+class EclipseLive(LiveFigure):
+    """The chapter 01 explorer's figure: the paper's Fig 3 (:func:`draw_eclipse`) for an
+    orbit radius, its axes ±1.42 R out to the next 500 km (kept while R changes a little)
+    and the sketch drawn again over the kept axes at each new radius."""
+
+    def __init__(self):
+        super().__init__((5.0, 5.0))
+        self.lim = None
+        self.sketch = []
+        self.ax.title.set_text(_eclipse_title(k.ORBIT_RADIUS + 1e6))
+
+    def update(self, radius):
+        """``radius`` m."""
+        ax = self.ax
+        lim = float(np.ceil(1.42 * radius / _SCALE / 0.5) * 0.5)
+        if lim != self.lim:
+            _frame_eclipse(ax, lim)
+            self.lim = lim
+        for artist in self.sketch:
+            artist.remove()
+        before = set(map(id, ax.get_children()))
+        _sketch_eclipse(ax, radius, lim=lim)
+        self.sketch = [a for a in ax.get_children() if id(a) not in before]
+        if ax.get_legend() is None:
+            self.legend = ax.legend(loc="lower left", fontsize=7, frameon=True, framealpha=0.9)
+        ax.title.set_text(_eclipse_title(radius))
+        self._animated = []
+        self.animate(*self.sketch, self.legend, ax.title)

@@ -13,8 +13,7 @@ import numpy as np
 
 from .. import constants as k
 from ..orbit import orbit_summary
-from ..plots.live import RedrawLive
-from ..plots.orbit_geometry import draw_eclipse
+from ..plots.orbit_geometry import EclipseLive
 from ..units import altitude_km, minutes, radius_from_altitude_km
 from .base import Explorer, slider
 
@@ -48,7 +47,7 @@ class OrbitExplorer(Explorer):
                 f"{minutes(state['eclipse_duration']):.2f} min")
 
     def figure(self, state):
-        return RedrawLive((5.0, 5.0), lambda axes, radius: draw_eclipse(axes[0], radius))
+        return EclipseLive()
 
     def draw(self, state):
         self.live.update(state["radius"])
