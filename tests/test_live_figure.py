@@ -26,6 +26,8 @@ MOVES = {
     "EarthIRExplorer": [("altitude_km", 740.0), ("altitude_km", 741.0), ("altitude_km", 732.0), ("eps_u", 0.3),
                         ("eps_u", 0.31), ("altitude_km", 1900.0), ("altitude_km", 200.0)],
     "OrbitExplorer": [("altitude", 733.0), ("altitude", 760.0), ("altitude", 1800.0), ("altitude", 20.0)],
+    "SolarExplorer": [("alpha_u", 0.52), ("alpha_u", 0.53), ("cell_fraction", 50.0), ("beta", 3.0), ("beta", 4.0),
+                      ("beta", -30.0), ("beta", 85.0), ("altitude", 733.0), ("altitude", 1400.0), ("alpha_u", 1.0)],
 }
 
 

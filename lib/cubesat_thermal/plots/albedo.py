@@ -259,6 +259,7 @@ class AlbedoLive(LiveFigure):
         super().__init__((9.5, 3.6), ncols=2, gridspec_kw={"width_ratios": [1.0, 1.3]})
         region, curve = self.axes
         self.face_names = list(face_names)
+        self.updated = False
         # The lit cap: 0 … θ_M by 0 … 360°, on an axis out to whole degrees past θ_M.
         self.cap = region.add_patch(Rectangle((0, 0), 1, 1, transform=region.get_xaxis_transform(), color=LIT_GREY,
                                               lw=0, zorder=1))
@@ -316,5 +317,8 @@ class AlbedoLive(LiveFigure):
             line.set_data(nu_deg, orbit_view_factors[:, i])
             mark.set_data([here], [view_factors[i]])
         self.here.set_xdata([here] * 2)
-        curve.set_ylim(0.0, rounded_limits(0.0, float(np.max(orbit_view_factors)), 0.05, pad=0.05)[1])
+        high, kept = 1.05 * float(np.max(orbit_view_factors)), curve.get_ylim()[1]
+        if not (self.updated and 0.8 * kept <= high <= kept):     # a small change keeps the axis
+            curve.set_ylim(0.0, rounded_limits(0.0, high, 0.05, pad=0.0)[1])
+        self.updated = True
         curve.title.set_text(rf"$\tilde F_{{iE}}(\nu)$ at $\beta$ = {np.degrees(beta):.0f}° (Fig 7)")

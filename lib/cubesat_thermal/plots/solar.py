@@ -20,16 +20,31 @@ the zeros of Q_S always agree.
 import matplotlib.pyplot as plt
 import numpy as np
 
+from ..fluxes import HeatLoads
 from ..orbit import CircularOrbit, eclipse_arc
 from ..spacecraft import FACE_NAMES
-from .style import FACE_COLORS, SOURCE_COLORS, SOURCE_LABELS, WIDE, degree_axis, new_figure, shade_eclipse_arc
+from .live import LiveFigure, rounded_limits, set_band
+from .style import (
+    FACE_COLORS,
+    SOURCE_COLORS,
+    SOURCE_LABELS,
+    WIDE,
+    degree_axis,
+    new_figure,
+    shade_eclipse_arc,
+)
 
-__all__ = ["solar_flux_figure", "solar_faces_figure", "draw_solar_faces", "solar_beta_figure", "solar_mean_beta_figure"]
+__all__ = ["solar_flux_figure", "solar_faces_figure", "draw_solar_faces", "SolarLive", "solar_beta_figure",
+           "solar_mean_beta_figure"]
 
 
 
-def _shade(ax, radius, beta):
-    return shade_eclipse_arc(ax, radius, beta, label="eclipse ({start:.1f}° to {stop:.1f}°)")
+#: The legend entry of the eclipse band ({start}, {stop} its ends in degrees).
+ECLIPSE_LABEL = "eclipse ({start:.1f}° to {stop:.1f}°)"
+
+
+def _shade(ax, radius, beta, label=ECLIPSE_LABEL):
+    return shade_eclipse_arc(ax, radius, beta, label=label)
 
 
 def _nu_deg(loads):
@@ -76,7 +91,8 @@ def _check_panels(panels):
     return panels
 
 
-def draw_solar_faces(axes, loads, radius, beta, panels=("faces", "stacked"), reference=None):
+def draw_solar_faces(axes, loads, radius, beta, panels=("faces", "stacked"), reference=None,
+                     eclipse_label=ECLIPSE_LABEL):
     """Q_S,i(ν) (Eq 6) face by face, W, against ν in degrees, the eclipse shaded.
 
     ``panels`` chooses the panels, top to bottom: ``"faces"`` one line per face,
@@ -84,6 +100,7 @@ def draw_solar_faces(axes, loads, radius, beta, panels=("faces", "stacked"), ref
     line). ``reference`` (ν deg, total Q_S W, label) adds a dashed total to the stacked
     panel, its y range included. Faces that receive no direct sunlight on the whole orbit are named in a note
     rather than drawn; the legend sits right of the axes. Colours are :data:`FACE_COLORS`, in the paper's face order.
+    ``eclipse_label`` names the eclipse band in the legend (see :data:`ECLIPSE_LABEL`).
     """
     panels = _check_panels(panels)
     nu = _nu_deg(loads)
@@ -93,7 +110,7 @@ def draw_solar_faces(axes, loads, radius, beta, panels=("faces", "stacked"), ref
     dark = [f"{i + 1} {FACE_NAMES[i]}" for i in range(len(FACE_NAMES)) if i not in lit]
     top = max(total.max(), 1e-9) * 1.12
     for ax, panel in zip(axes, panels):
-        _shade(ax, radius, beta)
+        _shade(ax, radius, beta, eclipse_label)
         if panel == "faces":
             for i in lit:
                 ax.plot(nu, solar[:, i], color=FACE_COLORS[FACE_NAMES[i]], lw=1.8,
@@ -121,6 +138,70 @@ def draw_solar_faces(axes, loads, radius, beta, panels=("faces", "stacked"), ref
         if ax is not axes[-1]:
             ax.set_xlabel("")
     return axes
+
+
+class SolarLive(LiveFigure):
+    """The chapter 02 explorer's figure: the stacked panel of :func:`draw_solar_faces`
+    (with a dashed ``reference`` total), drawn once with a band for every face and an
+    eclipse, and updated in place; the legend names the faces lit and the eclipse if
+    there is one, as :func:`draw_solar_faces` does, and is made again when they change.
+    The eclipse's ends are written in its band."""
+
+    def __init__(self, reference):
+        super().__init__((8.0, 3.6))
+        ax = self.ax
+        self.reference = reference
+        self.signature = None
+        self.updated = False
+        nu = np.asarray(reference[0], dtype=float)
+        every = HeatLoads(np.radians(nu), *(np.ones((len(nu), len(FACE_NAMES))),) * 3)
+        draw_solar_faces(self.axes, every, CircularOrbit(7110e3).radius, 0.0, panels=("stacked",),
+                         reference=reference, eclipse_label="eclipse")
+        self.band = ax.patches[0]
+        self.fills = list(ax.collections)
+        self.total, self.dashed = ax.lines[0], ax.lines[1]
+        self.note, = ax.plot([], [], color="none")
+        self.arc_text = ax.text(180.0, 0.97, "", transform=ax.get_xaxis_transform(), ha="center", va="top",
+                                fontsize=8, color="0.3")
+        self.animate(self.band, *self.fills, self.total, self.dashed, self.arc_text, ax.title)
+
+    def _legend(self, lit, eclipse):
+        """The legend of :func:`draw_solar_faces` for the faces ``lit`` (indices) and an eclipse or none."""
+        if (lit, eclipse) != self.signature:
+            dark = [f"{i + 1} {FACE_NAMES[i]}" for i in range(len(FACE_NAMES)) if i not in lit]
+            self.note.set_label("no direct sun:\n" + ", ".join(dark))
+            handles = ([self.band] if eclipse else []) + [self.fills[i] for i in lit] + [self.total, self.dashed]
+            self.ax.legend(handles=handles + ([self.note] if dark else []), loc="upper left",
+                           bbox_to_anchor=(1.01, 1.0))
+            self.signature = (lit, eclipse)
+
+    def update(self, loads, radius, beta):
+        """``loads`` a :class:`~cubesat_thermal.HeatLoads` over the orbit of ``radius`` m at ``beta`` rad."""
+        ax = self.ax
+        solar = np.asarray(loads.solar)
+        lit = tuple(i for i, _ in enumerate(FACE_NAMES) if solar[:, i].max() > 1e-9)
+        arc = eclipse_arc(radius, beta)
+        self._legend(lit, arc is not None)
+        nu = _nu_deg(loads)
+        base = np.zeros(len(nu))
+        for i, fill in enumerate(self.fills):
+            top = base + solar[:, i]
+            fill.set_visible(i in lit)
+            fill.set_verts([np.column_stack([np.concatenate([nu, nu[::-1]]), np.concatenate([top, base[::-1]])])])
+            base = top
+        self.total.set_data(nu, base)
+        set_band(self.band, *((None, None) if arc is None else np.degrees(arc)))
+        if arc is not None:
+            start, stop = np.degrees(arc)
+            self.arc_text.set_position((0.5 * (start + stop), 0.97))
+            self.arc_text.set_text(f"{start:.1f}° to {stop:.1f}°")
+        self.arc_text.set_visible(arc is not None)
+        high = 1.12 * max(base.max(), 1e-9, max(self.reference[1]))
+        kept = ax.get_ylim()[1]
+        if not (self.updated and 0.8 * kept <= high <= kept):     # a small change keeps the axis
+            ax.set_ylim(0, rounded_limits(0.0, high, 2.5, pad=0.0)[1])
+        self.updated = True
+        ax.title.set_text(f"Faces stacked to the total, {_beta_text(beta)}")
 
 
 def solar_beta_figure(loads_by_beta, radius):

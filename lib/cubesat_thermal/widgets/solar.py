@@ -23,8 +23,7 @@ import numpy as np
 from .. import constants as k
 from ..fluxes import load_factors
 from ..orbit import CircularOrbit, eclipse_arc
-from ..plots.live import RedrawLive
-from ..plots.solar import draw_solar_faces
+from ..plots.solar import SolarLive
 from ..spacecraft import libertad2
 from ..units import altitude_km, minutes, radius_from_altitude_km
 from .base import Explorer, slider
@@ -125,9 +124,8 @@ class SolarExplorer(Explorer):
                 f"&nbsp;|&nbsp; {shadow}")
 
     def figure(self, state):
-        return RedrawLive((8.0, 3.6), draw_solar_faces)
+        return SolarLive((np.degrees(self.true_anomaly), self.reference,
+                          "paper's case\n" + r"($\beta$ = 0°, $\alpha_u$ = 0.5, 732 km)"))
 
     def draw(self, state):
-        reference = (np.degrees(self.true_anomaly), self.reference,
-                     "paper's case\n" + r"($\beta$ = 0°, $\alpha_u$ = 0.5, 732 km)")
-        self.live.update(state["loads"], state["radius"], state["beta"], panels=("stacked",), reference=reference)
+        self.live.update(state["loads"], state["radius"], state["beta"])
