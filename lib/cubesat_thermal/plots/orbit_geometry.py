@@ -19,6 +19,7 @@ attitude its body axes are ê1 = r/R (zenith), ê3 = −sin ν û1 + cos ν û3 
 
 import numpy as np
 from matplotlib.patches import Circle
+from matplotlib.transforms import Affine2D
 
 from .. import constants as k
 from ..orbit import orbit_summary
@@ -119,29 +120,41 @@ def orbit_frame_figure(radius=k.ORBIT_RADIUS, true_anomaly=np.radians(50.0), vie
 # ---------------------------------------------------------------------------------
 # Fig 3: the orbit seen from −û2, with the eclipse zone.
 
-def _angle_arc(ax, start, stop, radius, label, color, label_radius=None, **text_kw):
+def _angle_arc(ax, start, stop, radius, label, color, label_radius=None, transform=None, **text_kw):
+    """An arc of ``radius`` from angle ``start`` to ``stop`` (rad) about the origin, labelled;
+    returns the arc and its label (see :func:`_move_angle_arc`)."""
+    transform = ax.transData if transform is None else transform
+    line, = ax.plot([], [], color=color, lw=1.1, zorder=6, transform=transform)
+    text = ax.text(0.0, 0.0, label, color=color, fontsize=12, ha="center", va="center", zorder=7,
+                   transform=transform, **text_kw)
+    _move_angle_arc(line, text, start, stop, radius, label_radius)
+    return line, text
+
+
+def _move_angle_arc(line, text, start, stop, radius, label_radius=None):
     t = np.linspace(start, stop, 60)
-    ax.plot(radius * np.cos(t), radius * np.sin(t), color=color, lw=1.1, zorder=6)
+    line.set_data(radius * np.cos(t), radius * np.sin(t))
     mid = 0.5 * (start + stop)
     lr = label_radius if label_radius is not None else 1.18 * radius
-    ax.text(lr * np.cos(mid), lr * np.sin(mid), label, color=color, fontsize=12, ha="center",
-            va="center", zorder=7, **text_kw)
+    text.set_position((lr * np.cos(mid), lr * np.sin(mid)))
 
 
-def _body_axes(ax, nu, radius, length, label=True):
+def _body_axes(ax, nu, radius, length, label=True, transform=None):
     """ê1 (zenith) and ê3 (velocity) at true anomaly ν; ê2 = û2 points into the page."""
+    transform = ax.transData if transform is None else transform
     p = radius * np.array([np.cos(nu), np.sin(nu)])
     e1 = np.array([np.cos(nu), np.sin(nu)])
     e3 = np.array([-np.sin(nu), np.cos(nu)])
     for vec, name in ((e1, r"$\hat{e}_1$"), (e3, r"$\hat{e}_3$")):
-        ax.annotate("", xy=p + length * vec, xytext=p, zorder=9,
+        ax.annotate("", xy=p + length * vec, xytext=p, xycoords=transform, textcoords=transform, zorder=9,
                     arrowprops={"arrowstyle": "-|>", "color": BODY_COLOR, "lw": 1.4, "mutation_scale": 12})
         if label:
             q = p + 1.28 * length * vec
-            ax.text(q[0], q[1], name, color=BODY_COLOR, fontsize=11, ha="center", va="center", zorder=9)
+            ax.text(q[0], q[1], name, color=BODY_COLOR, fontsize=11, ha="center", va="center", zorder=9,
+                    transform=transform)
     # ê2 = û2 points away from a reader who looks from −û2: a tail (⊗).
-    ax.plot(*p, marker="o", ms=9, mfc="white", mec=BODY_COLOR, zorder=10)
-    ax.plot(*p, marker="x", ms=5, mec=BODY_COLOR, mew=1.2, zorder=11)
+    ax.plot(*p, marker="o", ms=9, mfc="white", mec=BODY_COLOR, zorder=10, transform=transform)
+    ax.plot(*p, marker="x", ms=5, mec=BODY_COLOR, mew=1.2, zorder=11, transform=transform)
 
 
 def eclipse_figure(radius=k.ORBIT_RADIUS, true_anomaly=None, frames_at=np.radians([150.0, 290.0])):
@@ -189,56 +202,77 @@ def _eclipse_title(radius):
 
 def _sketch_eclipse(ax, radius, true_anomaly=None, frames_at=np.radians([150.0, 290.0]), lim=None):
     """The drawing of :func:`draw_eclipse` (every artist but the axes' limits, labels, title
-    and legend), the eclipse zone out to ``lim`` (1000 km; by default 1.42 R)."""
+    and legend), the eclipse zone out to ``lim`` (1000 km; by default 1.42 R). What
+    scales with R is drawn for R = 1 through a scaling transform; returns the artists
+    :func:`_move_eclipse_sketch` moves to another radius (Earth and its shadow stay)."""
     s = orbit_summary(radius)
     nu_sat = np.radians(40.0) if true_anomaly is None else float(true_anomaly)
-    re, r, xi = k.EARTH_RADIUS / _SCALE, s["radius"] / _SCALE, s["xi"]
+    re, r = k.EARTH_RADIUS / _SCALE, s["radius"] / _SCALE
     lim = 1.42 * r if lim is None else lim
+    scale = Affine2D().scale(r)
+    unit = scale + ax.transData                       # drawn for R = 1
+    before = set(map(id, ax.get_children()))
 
     # Eclipse zone: Earth's cylindrical shadow behind it (parallel sunlight).
     ax.fill_between([-lim, 0.0], -re, re, color=SHADOW_COLOR, alpha=0.55, lw=0, zorder=1,
                     label="eclipse zone")
     earth = Circle((0, 0), re, facecolor=EARTH_COLOR, edgecolor=PALETTE["blue"], lw=1.0, zorder=2, label="Earth")
     ax.add_patch(earth)
+    fixed = set(map(id, ax.get_children()))
 
     # Orbit, with the eclipsed arc 180° − ξ ≤ ν ≤ 180° + ξ drawn heavier.
     t = np.linspace(0, 2 * np.pi, 721)
-    ax.plot(r * np.cos(t), r * np.sin(t), color=ORBIT_COLOR, lw=1.3, zorder=3, label="orbit")
-    te = np.linspace(np.pi - xi, np.pi + xi, 241)
-    ax.plot(r * np.cos(te), r * np.sin(te), color="k", lw=3.2, zorder=4, label=r"eclipse arc $2\xi$")
+    ax.plot(np.cos(t), np.sin(t), color=ORBIT_COLOR, lw=1.3, zorder=3, label="orbit", transform=unit)
+    arc, = ax.plot([], [], color="k", lw=3.2, zorder=4, label=r"eclipse arc $2\xi$", transform=unit)
 
     # Frame axes û1 (right) and û3 (up); û2 points into the page.
     for vec, name, ha, va in (((1, 0), r"$\hat{u}_1$", "left", "center"), ((0, 1), r"$\hat{u}_3$", "center", "bottom")):
-        tip = 1.25 * r * np.array(vec)
-        ax.annotate("", xy=tip, xytext=(0, 0), zorder=5,
+        tip = 1.25 * np.array(vec)
+        ax.annotate("", xy=tip, xytext=(0, 0), xycoords=unit, textcoords=unit, zorder=5,
                     arrowprops={"arrowstyle": "-|>", "color": "k", "lw": 0.9, "mutation_scale": 12})
-        ax.text(*(tip + 0.03 * r * np.array(vec)), name, fontsize=12, ha=ha, va=va, zorder=5)
-    ax.plot([-1.3 * r, 0], [0, 0], color="k", lw=0.6, ls=":", zorder=5)
-    ax.text(0.05 * r, -0.08 * r, r"$\hat{u}_2$ into the page", fontsize=8, ha="left", va="top", zorder=5)
+        ax.text(*(tip + 0.03 * np.array(vec)), name, fontsize=12, ha=ha, va=va, zorder=5, transform=unit)
+    ax.plot([-1.3, 0], [0, 0], color="k", lw=0.6, ls=":", zorder=5, transform=unit)
+    ax.text(0.05, -0.08, r"$\hat{u}_2$ into the page", fontsize=8, ha="left", va="top", zorder=5, transform=unit)
 
     # ξ: from −û1 to the shadow's edges on the orbit, where R sin ξ = R_E.
-    for sign in (1, -1):
-        edge = np.pi - sign * xi
-        ax.plot([0, r * np.cos(edge)], [0, r * np.sin(edge)], color="k", lw=0.8, ls="--", zorder=5)
-        lo, hi = sorted((np.pi, edge))
-        _angle_arc(ax, lo, hi, 0.42 * r, r"$\xi$", "k", label_radius=0.52 * r,
-                   bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.8})
+    edges, xi_arcs = [], []
+    for _ in (1, -1):
+        edges.append(ax.plot([], [], color="k", lw=0.8, ls="--", zorder=5, transform=unit)[0])
+        xi_arcs.append(_angle_arc(ax, np.pi, np.pi, 0.42, r"$\xi$", "k", label_radius=0.52, transform=unit,
+                                  bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.8}))
 
     # Sunlight from the Sun at +û1: parallel rays travelling along −û1.
-    for z0 in np.linspace(-0.6 * r, 0.6 * r, 5):
-        ax.annotate("", xy=(1.05 * r, z0), xytext=(1.4 * r, z0), zorder=5,
+    for z0 in np.linspace(-0.6, 0.6, 5):
+        ax.annotate("", xy=(1.05, z0), xytext=(1.4, z0), xycoords=unit, textcoords=unit, zorder=5,
                     arrowprops={"arrowstyle": "-|>", "color": SUN_COLOR, "lw": 1.2, "mutation_scale": 10})
-    ax.text(1.4 * r, -0.68 * r, "to the Sun\n" + r"$\hat{s} = \hat{u}_1$", color=SUN_COLOR, fontsize=9,
-            ha="right", va="top", zorder=5)
+    ax.text(1.4, -0.68, "to the Sun\n" + r"$\hat{s} = \hat{u}_1$", color=SUN_COLOR, fontsize=9,
+            ha="right", va="top", zorder=5, transform=unit)
 
     # True anomaly ν from û1 to the satellite, and the body axes at a few points.
-    p = r * np.array([np.cos(nu_sat), np.sin(nu_sat)])
-    ax.plot([0, p[0]], [0, p[1]], color=BODY_COLOR, lw=0.9, zorder=5)
-    _angle_arc(ax, 0.0, nu_sat % (2 * np.pi), 0.3 * r, r"$\nu$", BODY_COLOR, label_radius=0.4 * r)
-    arrow = 0.2 * r
-    _body_axes(ax, nu_sat, r, arrow)
+    p = np.array([np.cos(nu_sat), np.sin(nu_sat)])
+    ax.plot([0, p[0]], [0, p[1]], color=BODY_COLOR, lw=0.9, zorder=5, transform=unit)
+    _angle_arc(ax, 0.0, nu_sat % (2 * np.pi), 0.3, r"$\nu$", BODY_COLOR, label_radius=0.4, transform=unit)
+    _body_axes(ax, nu_sat, 1.0, 0.2, transform=unit)
     for nu in np.atleast_1d(frames_at):
-        _body_axes(ax, nu, r, arrow, label=False)
+        _body_axes(ax, nu, 1.0, 0.2, label=False, transform=unit)
+    sketch = {"scale": scale, "arc": arc, "edges": edges, "xi_arcs": xi_arcs,
+              "fixed": [a for a in ax.get_children() if id(a) in fixed and id(a) not in before],
+              "moving": [a for a in ax.get_children() if id(a) not in fixed]}
+    _move_eclipse_sketch(sketch, radius)
+    return sketch
+
+
+def _move_eclipse_sketch(sketch, radius):
+    """Move the sketch of :func:`_sketch_eclipse` to the orbit of radius ``radius`` (m)."""
+    xi = orbit_summary(radius)["xi"]
+    sketch["scale"].clear().scale(radius / _SCALE)
+    te = np.linspace(np.pi - xi, np.pi + xi, 241)
+    sketch["arc"].set_data(np.cos(te), np.sin(te))
+    for sign, line, (arc, label) in zip((1, -1), sketch["edges"], sketch["xi_arcs"]):
+        edge = np.pi - sign * xi
+        line.set_data([0, np.cos(edge)], [0, np.sin(edge)])
+        lo, hi = sorted((np.pi, edge))
+        _move_angle_arc(arc, label, lo, hi, 0.42, label_radius=0.52)
 
 
 # ---------------------------------------------------------------------------------
@@ -271,29 +305,29 @@ def altitude_figure(altitudes=None, band=(600e3, 900e3), mark=k.ORBIT_RADIUS):
 
 class EclipseLive(LiveFigure):
     """The chapter 01 explorer's figure: the paper's Fig 3 (:func:`draw_eclipse`) for an
-    orbit radius, its axes ±1.42 R out to the next 500 km (kept while R changes a little)
-    and the sketch drawn again over the kept axes at each new radius."""
+    orbit radius, its axes ±1.42 R out to the next 500 km (kept while R changes a little):
+    Earth and its shadow kept, the rest scaled to each new radius and drawn over them."""
 
     def __init__(self):
         super().__init__((5.0, 5.0))
         self.lim = None
-        self.sketch = []
+        self.sketch = None
         self.ax.title.set_text(_eclipse_title(k.ORBIT_RADIUS + 1e6))
 
     def update(self, radius):
         """``radius`` m."""
         ax = self.ax
         lim = float(np.ceil(1.42 * radius / _SCALE / 0.5) * 0.5)
-        if lim != self.lim:
+        if lim != self.lim:                              # a new frame: the sketch made again
             _frame_eclipse(ax, lim)
+            if self.sketch is not None:
+                for artist in self.sketch["fixed"] + self.sketch["moving"]:
+                    artist.remove()
+            self.sketch = _sketch_eclipse(ax, radius, lim=lim)
+            if ax.get_legend() is None:
+                self.legend = ax.legend(loc="lower left", fontsize=7, frameon=True, framealpha=0.9)
+            self._animated = []
+            self.animate(*self.sketch["moving"], self.legend, ax.title)
             self.lim = lim
-        for artist in self.sketch:
-            artist.remove()
-        before = set(map(id, ax.get_children()))
-        _sketch_eclipse(ax, radius, lim=lim)
-        self.sketch = [a for a in ax.get_children() if id(a) not in before]
-        if ax.get_legend() is None:
-            self.legend = ax.legend(loc="lower left", fontsize=7, frameon=True, framealpha=0.9)
+        _move_eclipse_sketch(self.sketch, radius)
         ax.title.set_text(_eclipse_title(radius))
-        self._animated = []
-        self.animate(*self.sketch, self.legend, ax.title)
