@@ -211,11 +211,10 @@ def _sketch_eclipse(ax, radius, true_anomaly=None, frames_at=np.radians([150.0, 
     lim = 1.42 * r if lim is None else lim
     scale = Affine2D().scale(r)
     unit = scale + ax.transData                       # drawn for R = 1
-    before = set(map(id, ax.get_children()))
 
     # Eclipse zone: Earth's cylindrical shadow behind it (parallel sunlight).
-    ax.fill_between([-lim, 0.0], -re, re, color=SHADOW_COLOR, alpha=0.55, lw=0, zorder=1,
-                    label="eclipse zone")
+    shadow = ax.fill_between([-lim, 0.0], -re, re, color=SHADOW_COLOR, alpha=0.55, lw=0, zorder=1,
+                             label="eclipse zone")
     earth = Circle((0, 0), re, facecolor=EARTH_COLOR, edgecolor=PALETTE["blue"], lw=1.0, zorder=2, label="Earth")
     ax.add_patch(earth)
     fixed = set(map(id, ax.get_children()))
@@ -255,8 +254,7 @@ def _sketch_eclipse(ax, radius, true_anomaly=None, frames_at=np.radians([150.0, 
     _body_axes(ax, nu_sat, 1.0, 0.2, transform=unit)
     for nu in np.atleast_1d(frames_at):
         _body_axes(ax, nu, 1.0, 0.2, label=False, transform=unit)
-    sketch = {"scale": scale, "arc": arc, "edges": edges, "xi_arcs": xi_arcs,
-              "fixed": [a for a in ax.get_children() if id(a) in fixed and id(a) not in before],
+    sketch = {"scale": scale, "arc": arc, "shadow": shadow, "edges": edges, "xi_arcs": xi_arcs,
               "moving": [a for a in ax.get_children() if id(a) not in fixed]}
     _move_eclipse_sketch(sketch, radius)
     return sketch
@@ -306,7 +304,8 @@ def altitude_figure(altitudes=None, band=(600e3, 900e3), mark=k.ORBIT_RADIUS):
 class EclipseLive(LiveFigure):
     """The chapter 01 explorer's figure: the paper's Fig 3 (:func:`draw_eclipse`) for an
     orbit radius, its axes ±1.42 R out to the next 500 km (kept while R changes a little):
-    Earth and its shadow kept, the rest scaled to each new radius and drawn over them."""
+    Earth and its shadow (out to the axes' edge) kept, the rest scaled to each new radius
+    and drawn over them."""
 
     def __init__(self):
         super().__init__((5.0, 5.0))
@@ -318,16 +317,14 @@ class EclipseLive(LiveFigure):
         """``radius`` m."""
         ax = self.ax
         lim = float(np.ceil(1.42 * radius / _SCALE / 0.5) * 0.5)
-        if lim != self.lim:                              # a new frame: the sketch made again
+        if lim != self.lim:                              # new limits: the shadow reaches the new edge
             _frame_eclipse(ax, lim)
-            if self.sketch is not None:
-                for artist in self.sketch["fixed"] + self.sketch["moving"]:
-                    artist.remove()
-            self.sketch = _sketch_eclipse(ax, radius, lim=lim)
-            if ax.get_legend() is None:
+            if self.sketch is None:
+                self.sketch = _sketch_eclipse(ax, radius, lim=lim)
                 self.legend = ax.legend(loc="lower left", fontsize=7, frameon=True, framealpha=0.9)
-            self._animated = []
-            self.animate(*self.sketch["moving"], self.legend, ax.title)
+                self.animate(*self.sketch["moving"], self.legend, ax.title)
+            re = k.EARTH_RADIUS / _SCALE
+            self.sketch["shadow"].set_verts([[(-lim, -re), (0.0, -re), (0.0, re), (-lim, re), (-lim, -re)]])
             self.lim = lim
         _move_eclipse_sketch(self.sketch, radius)
         ax.title.set_text(_eclipse_title(radius))
