@@ -35,6 +35,16 @@ MOVES = {
     "FourierExplorer": [("n_modes", 4), ("n_modes", 5), ("beta", 75.0), ("altitude", 1400.0)],
     "ExtremesExplorer": [("eps_u", 0.06), ("eps_u", 0.07), ("raan", 120.0), ("launch_day", 200),
                          ("power", "harvested")],
+    "AlbedoExplorer": [("true_anomaly", 81.0), ("true_anomaly", 95.0), ("true_anomaly", 180.0), ("altitude", 733.0),
+                       ("altitude", 1500.0), ("beta", 40.0), ("beta", 41.0), ("alpha_u", 0.3)],
+    "LinearisationExplorer": [("eps_u", 0.06), ("eps_u", 0.07), ("eps_u", 0.5), ("heat_capacity", 930.0),
+                              ("heat_capacity", 300.0), ("beta", 30.0), ("beta", 80.0), ("altitude", 733.0),
+                              ("altitude", 1400.0)],
+    "EarthIRExplorer": [("altitude_km", 740.0), ("altitude_km", 741.0), ("altitude_km", 732.0), ("eps_u", 0.3),
+                        ("eps_u", 0.31), ("altitude_km", 1900.0), ("altitude_km", 200.0)],
+    "OrbitExplorer": [("altitude", 733.0), ("altitude", 760.0), ("altitude", 1800.0), ("altitude", 20.0)],
+    "SolarExplorer": [("alpha_u", 0.52), ("alpha_u", 0.53), ("cell_fraction", 50.0), ("beta", 3.0), ("beta", 4.0),
+                      ("beta", -30.0), ("beta", 85.0), ("altitude", 733.0), ("altitude", 1400.0), ("alpha_u", 1.0)],
 }
 
 
