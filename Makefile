@@ -83,24 +83,47 @@ lab: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/run.py
 
-## mutants: mutation score (mutmut) of the physics modules against each one's unit tests
-## (a measurement, slow, not in CI); MUTANT_MODULES=orbit for one. Each module runs in a
-## copy under _build/mutants/<module>, with lib/ as src/: mutmut puts only ., src and
-## source on sys.path, so under lib/ the tests would import nothing mutated.
+## mutants: mutation score (mutmut) of the physics modules against the unit tests that
+## exercise each one (a measurement, slow, not in CI); MUTANT_MODULES=orbit for one. Each
+## module runs in a copy under _build/mutants/<module>, with lib/ as src/: mutmut puts only
+## ., src and source on sys.path, so under lib/ the tests would import nothing mutated.
+## mutmut runs, for each mutant, only the selected tests that reach the mutated function,
+## stopping at the first failure. The widget, fuzz and stored-notebook suites stay out:
+## they are slow and test the physics only through the modules' own tests' numbers.
 MUTANT_MODULES ?= viewfactors fluxes orbit_load collocation thermal fourier linear orbit sun seasons two_node
+MUTANT_TESTS_viewfactors := viewfactors against_quadrature earth_cap fluxes against_paper properties
+MUTANT_TESTS_fluxes      := fluxes orbit_load against_paper against_quadrature thermal properties
+MUTANT_TESTS_orbit_load  := orbit_load thermal fourier against_paper collocation properties
+MUTANT_TESTS_collocation := collocation thermal two_node against_shooting
+MUTANT_TESTS_thermal     := thermal against_shooting collocation orbit_load fourier against_paper properties
+MUTANT_TESTS_fourier     := fourier linear properties
+MUTANT_TESTS_linear      := linear fourier
+MUTANT_TESTS_orbit       := orbit mission_orbit sun fluxes against_paper seasons orbit_load properties
+MUTANT_TESTS_sun         := sun against_astropy seasons mission_orbit environment
+MUTANT_TESTS_seasons     := seasons mission_orbit sun against_astropy
+MUTANT_TESTS_two_node    := two_node collocation against_shooting properties
 MUTMUT_VENV := _build/mutmut-venv
+MUTMUT_CHILDREN ?= 1
+# "module:tests/test_a.py,tests/test_b.py" for each module, for the shell loop below.
+comma := ,
+empty :=
+space := $(empty) $(empty)
+MUTANT_TABLE = $(foreach m,$(MUTANT_MODULES),$(m):$(subst $(space),$(comma),$(patsubst %,tests/test_%.py,$(MUTANT_TESTS_$(m)))))
 mutants:
 	@test -x $(MUTMUT_VENV)/bin/mutmut || { $(PYTHON) -m venv $(MUTMUT_VENV) && \
 	  $(MUTMUT_VENV)/bin/pip install --quiet --disable-pip-version-check -r requirements.lock mutmut; }
-	@set -e; for m in $(MUTANT_MODULES); do \
+	@set -e; for e in $(MUTANT_TABLE); do \
+	  m=$${e%%:*}; files=$${e#*:}; test -n "$$files" || { echo "$$m: no MUTANT_TESTS_$$m"; exit 1; }; \
+	  sel=$$(printf '"%s", ' $$(echo $$files | tr , ' ')); \
 	  d=_build/mutants/$$m; rm -rf $$d; mkdir -p $$d; cp -r lib $$d/src; cp -r tests $$d/tests; \
 	  printf '[tool.mutmut]\nsource_paths = ["src"]\nonly_mutate = ["src/cubesat_thermal/%s.py"]\n%s\n%s\n' $$m \
-	    "pytest_add_cli_args_test_selection = [\"tests/test_$$m.py\"]" \
+	    "pytest_add_cli_args_test_selection = [$${sel%, }]" \
 	    'pytest_add_cli_args = ["-p", "no:cacheprovider", "-x", "-q"]' > $$d/pyproject.toml; \
-	  (cd $$d && env -u PYTHONPATH $(CURDIR)/$(MUTMUT_VENV)/bin/mutmut run --max-children 2 >run.log 2>&1 || true; \
+	  start=$$(date +%s); \
+	  (cd $$d && env -u PYTHONPATH $(CURDIR)/$(MUTMUT_VENV)/bin/mutmut run --max-children $(MUTMUT_CHILDREN) >run.log 2>&1 || true; \
 	   $(CURDIR)/$(MUTMUT_VENV)/bin/mutmut results --all true >results.txt 2>&1 || true); \
 	  killed=$$(grep -c ': killed' $$d/results.txt || true); total=$$(grep -c ': ' $$d/results.txt || true); \
-	  echo "$$m: $$killed killed of $$total mutants (survivors: $$d/results.txt)"; \
+	  echo "$$m: $$killed killed of $$total mutants in $$(( $$(date +%s) - start )) s (survivors: $$d/results.txt)"; \
 	  test "$$killed" -gt 0 || { echo "$$m: nothing killed, so the tests did not run the mutants: see $$d/run.log"; exit 1; }; \
 	done
 

@@ -60,3 +60,40 @@ def test_bad_orbits_name_the_parameter(kwargs, words):
     with pytest.raises(ValueError) as error:
         mission_orbit(**kwargs)
     assert words in str(error.value)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"altitude": -5.0}, "altitude must lie in (0, inf) m above Earth's radius, got -5.0"),
+    ({"inclination": 4.0}, "inclination must lie in [0, 3.14159] rad, got 4.0"),
+    ({"raan": np.nan}, "raan must be finite (no NaN or infinity), got nan"),
+    ({"inclination": 1.0, "sun_synchronous": True}, "give either inclination or sun_synchronous=True, not both"),
+    ({"inclination": None}, "give an inclination (rad in [0, pi]) or sun_synchronous=True"),
+    ({"ltan": 10.0, "raan": 0.0}, "give either raan or ltan, not both"),
+    ({"launch": "2026-03-20"}, "launch must be a datetime (UTC), got '2026-03-20'"),
+    ({"altitude": 8000e3, "inclination": None, "sun_synchronous": True},
+     "altitude 8e+06 m is too high for a Sun-synchronous orbit "
+     "(J2 cannot turn the node with the Sun above about 5970 km)"),
+])
+def test_bad_orbit_messages_in_full(kwargs, message):
+    kwargs = {"altitude": 500e3, "inclination": 1.0, "launch": EQUINOX, **kwargs}
+    with pytest.raises(ValueError) as error:
+        mission_orbit(**kwargs)
+    assert str(error.value) == message
+
+
+def test_no_node_given_means_raan_zero():
+    assert mission_orbit(500e3, 1.0, launch=EQUINOX).raan == 0.0
+
+
+@pytest.mark.parametrize("text, hours", [("10:30", 10.5), ("06:45", 6.75), ("23:59", 23 + 59 / 60)])
+def test_ltan_text_is_hours_and_minutes(text, hours):
+    # The same node as the hours given as a number: Ω = Ω_s + (LTAN − 12 h) 15°/h.
+    ra, _ = sun_right_ascension_declination(julian_date(EQUINOX))
+    expected = np.mod(float(ra) + np.radians(15.0) * (hours - 12.0), 2 * np.pi)
+    assert raan_from_ltan(text, EQUINOX) == pytest.approx(expected, abs=1e-12)
+
+
+@pytest.mark.parametrize("text", ["10:60", "10:-5", "24:00"])
+def test_ltan_text_out_of_range(text):
+    with pytest.raises(ValueError, match="ltan must"):
+        raan_from_ltan(text, EQUINOX)

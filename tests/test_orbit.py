@@ -9,8 +9,10 @@ from cubesat_thermal import constants as k
 from cubesat_thermal.orbit import (
     SUN_SYNCHRONOUS_RATE,
     CircularOrbit,
+    check_betas,
     eclipse_arc,
     eclipse_half_arc,
+    orbit_normal,
     orbit_summary,
     sun_synchronous_inclination,
 )
@@ -58,3 +60,62 @@ def test_sun_synchronous():
 def test_bad_input(call, name):
     with pytest.raises(ValueError, match=name):
         call()
+
+
+def test_eclipse_arc_near_the_no_shadow_beta_is_the_closed_form():
+    # cos w = cos ξ / cos β: at β = 60° the half arc is about 27.9°, less than a radian.
+    beta = np.radians(60.0)
+    cos_xi = np.sqrt(1.0 - (k.EARTH_RADIUS / k.ORBIT_RADIUS) ** 2)
+    w = np.arccos(cos_xi / np.cos(beta))
+    assert np.degrees(w) == pytest.approx(27.9, abs=0.05)
+    assert eclipse_arc(k.ORBIT_RADIUS, beta) == pytest.approx((np.pi - w, np.pi + w), abs=1e-12)
+    assert ORBIT.eclipse_duration(beta) == pytest.approx(2 * w / ORBIT.mean_motion, rel=1e-12)
+
+
+def test_defaults_are_beta_zero_and_the_epoch():
+    assert ORBIT.eclipse_duration() == pytest.approx(2 * ORBIT.eclipse_half_angle / ORBIT.mean_motion, rel=1e-12)
+    tilted = CircularOrbit(k.ORBIT_RADIUS, 1.0, 0.3)       # Eq 42 at Ω = Ω₀
+    expected = [np.sin(1.0) * np.sin(0.3), -np.sin(1.0) * np.cos(0.3), np.cos(1.0)]
+    np.testing.assert_allclose(tilted.normal(), expected, atol=1e-15)
+
+
+def test_orbit_normal_is_computed_in_double_precision():
+    i, raan = np.float32(1.3), np.float32(0.7)
+    i64, raan64 = float(i), float(raan)
+    normal = orbit_normal(i, raan)
+    assert normal.dtype == np.float64
+    np.testing.assert_allclose(
+        normal, [np.sin(i64) * np.sin(raan64), -np.sin(i64) * np.cos(raan64), np.cos(i64)], rtol=1e-14, atol=0)
+
+
+def test_orbit_summary_radius_and_altitude():
+    s = orbit_summary(k.ORBIT_RADIUS)
+    assert s["radius"] == k.ORBIT_RADIUS
+    assert s["altitude"] == pytest.approx(k.ORBIT_RADIUS - k.EARTH_RADIUS)
+
+
+def test_too_high_for_sun_synchronous_gives_nan_without_a_warning():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert np.isnan(sun_synchronous_inclination(k.EARTH_RADIUS + 7000e3))
+        assert np.isnan(sun_synchronous_inclination(k.EARTH_RADIUS + 50000e3))
+
+
+def test_check_betas_accepts_the_closed_range_and_one_angle():
+    np.testing.assert_array_equal(check_betas(0.3), [0.3])
+    np.testing.assert_array_equal(check_betas([-np.pi / 2, -1.2, 0.0, np.pi / 2]), [-np.pi / 2, -1.2, 0.0, np.pi / 2])
+
+
+@pytest.mark.parametrize("betas, message", [
+    ([], "betas must hold at least one beta angle, rad in [-pi/2, pi/2], got an empty array"),
+    ([[0.1, 0.2]], "betas must be a number or a 1-D array, got shape (1, 2)"),
+    (2.0, "betas must lie in [-1.5708, 1.5708] rad, got array([2.])"),
+    ([0.0, -2.0], "betas must lie in [-1.5708, 1.5708] rad, got array([ 0., -2.])"),
+])
+def test_check_betas_messages(betas, message):
+    # The whole message: the parameter, the allowed range with its unit, the value.
+    with pytest.raises(ValueError) as error:
+        check_betas(betas)
+    assert str(error.value) == message
