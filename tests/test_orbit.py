@@ -119,3 +119,39 @@ def test_check_betas_messages(betas, message):
     with pytest.raises(ValueError) as error:
         check_betas(betas)
     assert str(error.value) == message
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: CircularOrbit(k.EARTH_RADIUS),
+     "radius must lie in (6.378e+06, inf) m (Earth's radius is 6378 km), got 6378000.0"),
+    (lambda: ct.eclipse_half_arc(7e6, -2.0), "beta must lie in [-1.5708, 1.5708] rad, got -2.0"),
+    (lambda: CircularOrbit(7e6, -0.1), "inclination must lie in [0, 3.14159] rad, got -0.1"),
+    (lambda: CircularOrbit(7e6, 1.0, np.inf), "raan must be finite (no NaN or infinity), got inf"),
+    (lambda: ct.sun_direction_local(0.0, [[0.0]]), "true_anomaly must be a number or a 1-D array, got shape (1, 1)"),
+    (lambda: ct.in_eclipse(0.0, [[0.0]], 7e6), "true_anomaly must be a number or a 1-D array, got shape (1, 1)"),
+])
+def test_bad_input_messages_in_full(call, message):
+    # The radius must lie strictly above the Earth's surface: R = R_E is refused.
+    with pytest.raises(ValueError) as error:
+        call()
+    assert str(error.value) == message
+
+
+def test_eclipse_half_arc_vectorised_over_beta():
+    # cos w = cos ξ / cos β below ξ, w = 0 from ξ on; a float for one β, an array for many.
+    betas = np.radians([-90.0, -70.0, -30.0, 0.0, 20.0, 45.0, 63.0, 64.0, 90.0])
+    cos_xi = np.sqrt(1.0 - (k.EARTH_RADIUS / k.ORBIT_RADIUS) ** 2)
+    expected = np.arccos(np.minimum(cos_xi / np.cos(betas), 1.0))
+    expected[np.cos(betas) <= cos_xi] = 0.0
+    half = eclipse_half_arc(k.ORBIT_RADIUS, betas)
+    assert isinstance(half, np.ndarray) and half.dtype == np.float64
+    np.testing.assert_allclose(half, expected, atol=1e-12)
+    assert isinstance(eclipse_half_arc(k.ORBIT_RADIUS, 0.2), float)
+    assert eclipse_half_arc(k.ORBIT_RADIUS, 0.2) == pytest.approx(np.arccos(cos_xi / np.cos(0.2)), abs=1e-12)
+
+
+def test_node_at_a_year_is_computed_in_double_precision():
+    orbit = CircularOrbit(k.ORBIT_RADIUS, np.radians(98.3), 0.5)
+    t = np.array([3.15576e7], dtype=np.float32)          # a year, exact in float32
+    expected = 0.5 - orbit.nodal_regression_rate * 3.15576e7
+    np.testing.assert_allclose(orbit.raan_at(t), [expected], rtol=1e-13)
