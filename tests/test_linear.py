@@ -86,3 +86,44 @@ def test_bad_load_and_modes():
         linear_periodic_temperature(3.0, t0=270.0, time_constant=1.0, mean_motion=1e-3)
     with pytest.raises(ValueError, match="modes"):
         compare_linear(SC, R, modes="all")
+
+
+@pytest.mark.parametrize("t0, c", [(0.5, 921.6), (270.0, 0.5)])
+def test_small_but_positive_t0_and_heat_capacity_follow_eq_37(t0, c):
+    # The checks allow any T0 > 0 and C > 0; the closed form holds there too.
+    omega, tau, a = 1e-3, 900.0, 7.0
+    t = np.linspace(0.0, 2 * np.pi / omega, 13)
+    exact = linear_periodic_temperature(lambda nu: a * np.cos(nu), t0=t0, time_constant=tau, mean_motion=omega,
+                                        heat_capacity=c, time=t)
+    psi = np.arctan(omega * tau)
+    by_hand = t0 + a * tau / (c * np.sqrt(1 + (omega * tau) ** 2)) * np.cos(omega * t - psi)
+    np.testing.assert_allclose(exact, by_hand, rtol=1e-12, atol=1e-12 * a * tau / c)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"t0": 0.0}, "t0 must lie in (0, inf) K, got 0.0"),
+    ({"time_constant": 0.0}, "time_constant must lie in (0, inf) s, got 0.0"),
+    ({"mean_motion": 0.0}, "mean_motion must lie in (0, inf) rad/s, got 0.0"),
+    ({"heat_capacity": 0.0}, "heat_capacity must lie in (0, inf) J/K, got 0.0"),
+    ({"breakpoints": [np.nan]}, "breakpoints must be finite (no NaN or infinity), got [nan]"),
+    ({"time": [np.inf]}, "time must be finite (no NaN or infinity), got [inf]"),
+    ({"load": 3.0}, "load must be a callable Q_tot(true_anomaly) in W, got float"),
+    ({"load": lambda nu: np.cos(nu)[:1]}, "load must return one value per true anomaly, got shape (1, 16) for"),
+])
+def test_bad_input_messages_in_full(kwargs, message):
+    args = {"load": lambda nu: np.cos(nu), "t0": 270.0, "time_constant": 3900.0, "mean_motion": 1e-3,
+            "heat_capacity": 921.6} | kwargs
+    with pytest.raises(ValueError) as error:
+        linear_periodic_temperature(**args)
+    assert str(error.value).startswith(message)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"samples": 1}, "samples must be an integer >= 2, got 1"),
+    ({"samples": 2.5}, "samples must be an integer >= 2, got 2.5"),
+    ({"modes": "all"}, "modes must be a FourierSeries (see load_modes) or None, got str"),
+])
+def test_bad_compare_linear_messages_in_full(kwargs, message):
+    with pytest.raises(ValueError) as error:
+        compare_linear(SC, R, **kwargs)
+    assert str(error.value) == message

@@ -76,3 +76,21 @@ def test_ir_view_factor_vectorised_and_continuous():
     assert f.shape == tilt.shape
     assert np.all(np.diff(f) <= 1e-15)               # falls as the face turns away
     assert np.max(np.abs(np.diff(f))) < 2e-3         # no jump at the regime boundaries
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: ct.earth_ir_view_factor(-0.1, R), "tilt must lie in [0, 3.14159] rad, got -0.1"),
+    (lambda: ct.earth_ir_view_factor(0.1, 6e6),
+     "radius must lie in (6.378e+06, inf) m (Earth's radius is 6378 km), got 6000000.0"),
+    (lambda: ct.albedo_view_factor([0, 0, 2.0], [0, 0, 1.0], R),
+     "normal must be unit vectors (length 1), got lengths np.float64(2.0)"),
+    (lambda: ct.albedo_view_factor([0, 0, 1.0], [0, 1.0], R), "sun must have shape (..., 3), got shape (2,)"),
+    (lambda: ct.albedo_view_factor(np.tile([0, 0, 1.0], (2, 1)), np.tile([0, 0, 1.0], (3, 1)), R),
+     "normal and sun must broadcast together, got shapes (2, 3) and (3, 3)"),
+    (lambda: ct.albedo_view_factor([0, 0, -1.0], [0, 0, 1.0], 6e6),
+     "radius must lie in (6.378e+06, inf) m (Earth's radius is 6378 km), got 6000000.0"),
+])
+def test_bad_input_messages_in_full(call, message):
+    with pytest.raises(ValueError) as error:
+        call()
+    assert str(error.value) == message
