@@ -177,3 +177,57 @@ def test_bad_samples_and_parameters_are_rejected():
         linear_response([1.0, 2.0], t0=270.0, time_constant=3900.0, mean_motion=1e-3)
     with pytest.raises(ValueError, match="t0"):
         jensen_gap([0.0, 1.0], [270.0, 271.0], -1.0)
+
+
+def _series():
+    return fourier_coefficients(_synthetic(np.linspace(0.0, 2 * np.pi, 16, endpoint=False)), 3)
+
+
+_BASE = {"t0": 270.0, "time_constant": 3900.0, "mean_motion": 1e-3, "heat_capacity": 921.6}
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: fourier_coefficients([1.0] * 16, 0), "n_modes must be an integer >= 1, got 0"),
+    (lambda: fourier_coefficients([1.0] * 16, True), "n_modes must be an integer >= 1, got True"),
+    (lambda: fourier_coefficients([[1.0] * 16], 2),
+     "total_load must be a 1-D array of samples or a callable, got shape (1, 16)"),
+    (lambda: fourier_coefficients([1.0] * 6, 3),
+     "total_load must have more than 2 n_modes = 6 samples for n_modes = 3, got 6"),
+    (lambda: fourier_coefficients([np.nan] * 16, 2),
+     "total_load must be finite (no NaN or infinity), got array of shape (16,)"),
+    (lambda: fourier_coefficients(lambda nu: nu[:3], 2),
+     "total_load must return one value per true anomaly, got shape (3,)"),
+    (lambda: fourier_coefficients(lambda nu: nu * np.nan, 2),
+     "total_load(true_anomaly) must be finite (no NaN or infinity), got array of shape (1536,)"),
+    (lambda: fourier_coefficients(np.cos, 2, breakpoints=[np.inf]),
+     "breakpoints must be finite (no NaN or infinity), got [inf]"),
+    (lambda: _series().evaluate([np.nan]), "true_anomaly must be finite (no NaN or infinity), got [nan]"),
+    (lambda: _series().evaluate(0.0, 0), "n_modes must be an integer >= 1, got 0"),
+    (lambda: linear_response(_series(), **_BASE).partial_sum(4), "n_modes must be an integer in [0, 3], got 4"),
+    (lambda: linear_response(_series(), **_BASE).partial_sum(-1), "n_modes must be an integer in [0, 3], got -1"),
+    (lambda: linear_response(_series(), **_BASE).partial_sum(True),
+     "n_modes must be an integer in [0, 3], got True"),
+    (lambda: linear_response("x", **_BASE), "coefficients must be a FourierSeries (see fourier_coefficients), got str"),
+    (lambda: linear_response(_series(), **(_BASE | {"t0": 0.0})), "t0 must lie in (0, inf) K, got 0.0"),
+    (lambda: linear_response(_series(), **(_BASE | {"time_constant": 0.0})),
+     "time_constant must lie in (0, inf) s, got 0.0"),
+    (lambda: linear_response(_series(), **(_BASE | {"mean_motion": 0.0})),
+     "mean_motion must lie in (0, inf) rad/s, got 0.0"),
+    (lambda: linear_response(_series(), **(_BASE | {"heat_capacity": 0.0})),
+     "heat_capacity must lie in (0, inf) J/K, got 0.0"),
+    (lambda: linear_response(_series(), time=[[0.0]], **_BASE),
+     "time must be a 1-D array of times in s, got shape (1, 1)"),
+    (lambda: linear_response(_series(), time=[np.nan], **_BASE), "time must be finite (no NaN or infinity), got [nan]"),
+    (lambda: jensen_gap([0, 1.0], [1.0], 270.0), "time must be a 1-D increasing array spanning one period and "
+     "temperature the same shape, got shapes (2,) and (1,)"),
+    (lambda: jensen_gap([1.0, 0.0], [1.0, 2.0], 10.0), "time must be a 1-D increasing array spanning one period and "
+     "temperature the same shape, got shapes (2,) and (2,)"),
+    (lambda: jensen_gap([0, 1.0], [1.0, 2.0], 0.0), "t0 must lie in (0, inf) K, got 0.0"),
+    (lambda: jensen_gap([0, 1.0], [np.nan, 2.0], 10.0),
+     "temperature must be finite (no NaN or infinity), got [nan, 2.0]"),
+    (lambda: jensen_gap([np.nan, 1.0], [1.0, 2.0], 10.0), "time must be finite (no NaN or infinity), got [nan, 1.0]"),
+])
+def test_bad_input_messages_in_full(call, message):
+    with pytest.raises(ValueError) as error:
+        call()
+    assert str(error.value) == message
