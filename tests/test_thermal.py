@@ -11,7 +11,9 @@ import cubesat_thermal as ct
 from cubesat_thermal import constants as k
 from cubesat_thermal.orbit_load import load_breakpoints, orbit_heat_load
 from cubesat_thermal.thermal import (
+    equilibrium_temperature,
     extremes_vs_beta,
+    linear_time_constant,
     mean_temperature,
     periodic_temperature,
     time_constant,
@@ -302,3 +304,44 @@ def test_irradiance_raises_t0_as_its_fourth_root_of_the_sunlit_share(sky):
     predicted = low.t0 * ((1 + sunlit * (1413.9 / 1322.4 - 1)) ** 0.25)
     assert high.t0 == pytest.approx(predicted, rel=1e-9)                # Eq 28, exactly
     assert high.t0 - low.t0 == pytest.approx(3.97, abs=0.01)        # aphelion to perihelion, beta = 0
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: equilibrium_temperature(-1.0, 0.1), "mean_load must lie in [0, inf) W, got -1.0"),
+    (lambda: equilibrium_temperature(1.0, 0.0), "effective_area must lie in (0, inf) m², got 0.0"),
+    (lambda: linear_time_constant(0.0, 0.1, 270.0), "heat_capacity must lie in (0, inf) J/K, got 0.0"),
+    (lambda: linear_time_constant(900.0, 0.0, 270.0), "effective_area must lie in (0, inf) m², got 0.0"),
+    (lambda: linear_time_constant(900.0, 0.1, 0.0), "t0 must lie in (0, inf) K, got 0.0"),
+    (lambda: time_constant(SC, R, 0.0, 0.0), "heat_capacity must lie in (0, inf) J/K, got 0.0"),
+    (lambda: transient_temperature(SC, R, 0.0, 0.0, 270.0), "t_end must lie in (0, inf) s, got 0.0"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 0.0), "t_initial must lie in (0, inf) K, got 0.0"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[[1.0]]),
+     "times must be a non-empty 1-D array of times in [0, t_end] = [0, 100] s, got shape (1, 1)"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[]),
+     "times must be a non-empty 1-D array of times in [0, t_end] = [0, 100] s, got shape (0,)"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[-1.0, 50.0]),
+     "times must be a non-empty 1-D array of times in [0, t_end] = [0, 100] s, got values in [-1, 50]"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[50.0, 200.0]),
+     "times must be a non-empty 1-D array of times in [0, t_end] = [0, 100] s, got values in [50, 200]"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[np.nan]),
+     "times must be finite (no NaN or infinity), got [nan]"),
+    (lambda: extremes_vs_beta(3.0, R, [0.0]), "spacecraft must be a Spacecraft or a sequence of them, got float"),
+    (lambda: extremes_vs_beta([], R, [0.0]),
+     "spacecraft must be a Spacecraft or a non-empty sequence of them, got an empty sequence"),
+    (lambda: extremes_vs_beta(SC, R, [0.0], 0.0), "heat_capacity must lie in (0, inf) J/K, got 0.0"),
+])
+def test_bad_input_messages_in_full(call, message):
+    with pytest.raises(ValueError) as error:
+        call()
+    assert str(error.value) == message
+
+
+def test_closed_ends_of_the_ranges():
+    # Q0 = 0 is allowed (T0 = 0 by Eq 28), and output times at 0 and t_end exactly.
+    assert equilibrium_temperature(0.0, 0.1) == 0.0
+    q0, area = 25.0, 0.06
+    assert equilibrium_temperature(q0, area) == pytest.approx((q0 / (area * k.STEFAN_BOLTZMANN)) ** 0.25, rel=1e-14)
+    c, t0 = 921.6, 280.0
+    assert linear_time_constant(c, area, t0) == pytest.approx(c / (4 * area * k.STEFAN_BOLTZMANN * t0**3), rel=1e-14)
+    times, temps = transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[0.0, 100.0])
+    assert list(times) == [0.0, 100.0] and temps[0] == pytest.approx(270.0, abs=1e-12)
