@@ -334,3 +334,43 @@ def test_bad_dates_and_irradiance_scale_are_rejected():
     day = sun.environment_on(JD0 + 260.0, Environment.cold())
     assert day.albedo == Environment.cold().albedo
     assert day.solar_irradiance == pytest.approx(float(sun.solar_irradiance(JD0 + 260.0, 1322.0)), rel=1e-15)
+
+
+_APPENDIX_A_RANGE = ("must lie in [2433282.5, 2470172.5] days, the Julian dates of 1950-01-01 0 h and 2051-01-01 0 h "
+                     "UTC between which Appendix A holds, got ")
+_NOT_A_DATETIME = "when must be a datetime (UTC; naive is taken as UTC) or a sequence of them, got "
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: sun.julian_date("2020-01-01"), _NOT_A_DATETIME + "'2020-01-01'"),
+    (lambda: sun.julian_date(5), _NOT_A_DATETIME + "5"),
+    (lambda: sun.julian_date([datetime(2020, 1, 1), 3]), _NOT_A_DATETIME + "3"),
+    (lambda: sun.julian_date(np.datetime64("NaT")), _NOT_A_DATETIME + "np.datetime64('NaT','generic')"),
+    (lambda: sun.julian_date(np.array(["NaT"], dtype="datetime64[s]")),
+     "when must not contain NaT (not-a-time), got array(['NaT'], dtype='datetime64[s]')"),
+    (lambda: sun.julian_date([]), "when must hold at least one datetime, got []"),
+    (lambda: sun.check_julian_date(2433282.0), "jd " + _APPENDIX_A_RANGE + "2433282.0"),
+    (lambda: sun.check_julian_date(2470173.0, "when"), "when " + _APPENDIX_A_RANGE + "2470173.0"),
+    (lambda: sun.ecliptic_to_equatorial(0.1, 2.0), "obliquity must lie in [-pi/2, pi/2] rad, got 2.0"),
+    (lambda: sun.ecliptic_to_equatorial(0.1, -2.0), "obliquity must lie in [-pi/2, pi/2] rad, got -2.0"),
+    (lambda: sun.ecliptic_to_equatorial(np.nan), "ecliptic_longitude must be finite (no NaN or infinity), got nan"),
+    (lambda: sun.solar_irradiance(2458592.5, 0.0), "mean_irradiance must lie in (0, inf) W/m², got 0.0"),
+    (lambda: sun.environment_on([2458592.5]), "jd must be a single Julian date, got an array of shape (1,)"),
+    (lambda: sun.environment_on(np.nan), "jd must be finite (no NaN or infinity), got nan"),
+    (lambda: sun.equinoxes_and_solstices([0.0, 1.0], datetime(2020, 1, 1)),
+     "days must be a 1-D increasing array of at least 3 days, got array([0., 1.])"),
+    (lambda: sun.equinoxes_and_solstices([0.0, 2.0, 1.0], datetime(2020, 1, 1)),
+     "days must be a 1-D increasing array of at least 3 days, got array([0., 2., 1.])"),
+])
+def test_bad_input_messages_in_full(call, message):
+    with pytest.raises(ValueError) as error:
+        call()
+    assert str(error.value) == message
+
+
+def test_the_ends_of_appendix_a_are_allowed():
+    np.testing.assert_array_equal(sun.check_julian_date([sun.JULIAN_DATE_MIN, sun.JULIAN_DATE_MAX]),
+                                  [2433282.5, 2470172.5])
+    # An obliquity of ±90° is the largest allowed: the ecliptic through the poles, δ = ±λ.
+    ra, dec = sun.ecliptic_to_equatorial(0.3, np.pi / 2)
+    assert float(dec) == pytest.approx(0.3, abs=1e-15)
