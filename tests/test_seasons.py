@@ -7,7 +7,7 @@ import pytest
 
 import cubesat_thermal as ct
 from cubesat_thermal import constants as k
-from cubesat_thermal import sun
+from cubesat_thermal import seasons, sun
 from cubesat_thermal.environment import Environment
 
 ORBIT = ct.CircularOrbit(7110e3, inclination=np.radians(98.0), raan=np.radians(184.0))
@@ -178,3 +178,58 @@ def test_an_environment_function_must_give_environments_that_differ_only_in_irra
     with pytest.raises(ValueError, match="only the solar irradiance"):
         ct.yearly_extremes(SC, ORBIT, LAUNCH, DAYS[:3],
                            environment=lambda jd: Environment(albedo=0.2 + 1e-3 * (jd - JD0)))
+
+
+_DAYS_RANGE = "days must lie in [0, 11580] days after launch (the solar algorithm holds up to 2051-01-01), got "
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: ct.beta_angle(0.0, 3.0, LAUNCH), "orbit must be a CircularOrbit, got 3.0"),
+    (lambda: ct.beta_angle(0.0, ORBIT, "2019"), "launch must be a datetime (UTC), got '2019'"),
+    (lambda: ct.beta_angle(0.0, ORBIT, dt.datetime(1949, 1, 1)),
+     "launch must lie between 1950-01-01 0 h and 2051-01-01 0 h UTC, where the solar algorithm (Appendix A) "
+     "holds, got datetime.datetime(1949, 1, 1, 0, 0)"),
+    (lambda: ct.beta_angle(0.0, ORBIT, dt.datetime(2051, 1, 2)),
+     "launch must lie between 1950-01-01 0 h and 2051-01-01 0 h UTC, where the solar algorithm (Appendix A) "
+     "holds, got datetime.datetime(2051, 1, 2, 0, 0)"),
+    (lambda: ct.beta_angle(-1.0, ORBIT, LAUNCH), _DAYS_RANGE + "-1.0"),
+    (lambda: ct.beta_angle(20000.0, ORBIT, LAUNCH), _DAYS_RANGE + "20000.0"),
+    (lambda: seasons.beta_contributions(3.0, LAUNCH, [0.0]), "orbit must be a CircularOrbit, got 3.0"),
+    (lambda: seasons.beta_grid(R, 0.0), "step must lie in (0, 0.785398] rad, got 0.0"),
+    (lambda: seasons.beta_grid(R, 1.0), "step must lie in (0, 0.785398] rad, got 1.0"),
+    (lambda: seasons.check_grid_step(1.0, "beta_step"), "beta_step must lie in (0, 0.785398] rad, got 1.0"),
+    (lambda: seasons.check_days(-1.0), "days must lie in [0, inf) days after launch, got -1.0"),
+    (lambda: seasons.check_days([[1.0]]),
+     "days must be a number or a non-empty 1-D array of days after launch, got shape (1, 1)"),
+    (lambda: seasons.check_days([]),
+     "days must be a number or a non-empty 1-D array of days after launch, got shape (0,)"),
+    (lambda: seasons.sweep_at_beta([0, 1.0], [1.0, 2, 3], 0.5),
+     "values must have 2 entries (one per grid point) on its last axis, got shape (3,)"),
+    (lambda: seasons.sweep_at_beta([0, 1.0], 3.0, 0.5),
+     "values must have 2 entries (one per grid point) on its last axis, got shape ()"),
+    (lambda: seasons.eclipse_free_spans([0, 1.0, 2.0], [0.0, 2.0, 0.0], R),
+     "beta must lie in [-1.5708, 1.5708] rad, got [0.0, 2.0, 0.0]"),
+    (lambda: seasons.eclipse_free_spans([0, 1.0, 2.0], [0.0, 0.0], R),
+     "beta must have one value per day, shape (3,), got shape (2,)"),
+    (lambda: seasons.eclipse_free_spans([0.0], [0.0], R),
+     "days must be a 1-D increasing array of at least two days, got shape (1,)"),
+    (lambda: seasons.eclipse_free_spans([0, 2.0, 1.0], [0.0, 0.0, 0.0], R),
+     "days must be a 1-D increasing array of at least two days, got shape (3,)"),
+    (lambda: seasons.eclipse_free_spans([0, np.inf], [0.0, 0.0], R),
+     "days must be finite (no NaN or infinity), got [0, inf]"),
+])
+def test_bad_input_messages_in_full(call, message):
+    with pytest.raises(ValueError) as error:
+        call()
+    assert str(error.value) == message
+
+
+def test_the_ends_of_the_allowed_ranges():
+    # Day 0 and the last day of Appendix A's range, a β grid step of exactly π/4, and
+    # the first and last allowed launch instants.
+    last = sun.JULIAN_DATE_MAX - JD0
+    assert np.all(np.isfinite(ct.beta_angle([0.0, last], ORBIT, LAUNCH)))
+    np.testing.assert_allclose(seasons.beta_grid(R, np.pi / 4),
+                               sorted([0.0, np.pi / 4, np.arcsin(k.EARTH_RADIUS / R), np.pi / 2]), atol=1e-15)
+    for launch in (dt.datetime(1950, 1, 1), dt.datetime(2051, 1, 1)):
+        assert np.isfinite(ct.beta_angle(0.0, ORBIT, launch))
