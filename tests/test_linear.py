@@ -127,3 +127,102 @@ def test_bad_compare_linear_messages_in_full(kwargs, message):
     with pytest.raises(ValueError) as error:
         compare_linear(SC, R, **kwargs)
     assert str(error.value) == message
+
+
+def _square_wave_periodic(nu_on, nu_off, power, tau, c, omega, t):
+    """The periodic solution of C dT*/dt = −C T*/τ + Q*(t) for Q = ``power`` while
+    ν = ωt ∈ [ν_on, ν_off) and 0 otherwise, piece by piece from the exponentials."""
+    period = 2 * np.pi / omega
+    t_on, t_off = nu_on / omega, nu_off / omega
+    q0 = power * (t_off - t_on) / period
+    g_on, g_off = (power - q0) / c, -q0 / c            # dT*/dt = −T*/τ + g on each piece
+
+    def march(y, g, dt):                                # exact over a constant-g stretch
+        return g * tau + (y - g * tau) * np.exp(-dt / tau)
+
+    # T*(0) from periodicity: 0 → t_on (off), t_on → t_off (on), t_off → P (off).
+    a = np.exp(-period / tau)
+    y_p0 = march(march(march(0.0, g_off, t_on), g_on, t_off - t_on), g_off, period - t_off)
+    y0 = y_p0 / (1 - a)
+    y_on = march(y0, g_off, t_on)
+    y_off = march(y_on, g_on, t_off - t_on)
+    t = np.mod(t, period)
+    return np.where(t < t_on, march(y0, g_off, t),
+                    np.where(t < t_off, march(y_on, g_on, t - t_on), march(y_off, g_off, t - t_off)))
+
+
+class _SquareWave:
+    """A load that jumps at ν = 1 and ν = 2.5 rad, with those breakpoints as an attribute."""
+    breakpoints = np.array([1.0, 2.5])
+
+    def __call__(self, nu):
+        nu = np.mod(nu, 2 * np.pi)
+        return np.where((nu >= 1.0) & (nu < 2.5), 30.0, 0.0)
+
+
+def test_a_load_that_jumps_uses_its_breakpoints():
+    omega, tau, c = 1e-3, 900.0, 921.6
+    t = np.linspace(100.0, 2 * np.pi / omega - 100.0, 37)       # neither 0 nor P among them
+    by_hand = 270.0 + _square_wave_periodic(1.0, 2.5, 30.0, tau, c, omega, t)
+    own = linear_periodic_temperature(_SquareWave(), t0=270.0, time_constant=tau, mean_motion=omega,
+                                      heat_capacity=c, time=t)
+    np.testing.assert_allclose(own, by_hand, rtol=0, atol=1e-10)
+    given = linear_periodic_temperature(lambda nu: _SquareWave()(nu), t0=270.0, time_constant=tau, mean_motion=omega,
+                                        heat_capacity=c, time=t, breakpoints=[1.0, 2.5 + 2 * np.pi])
+    np.testing.assert_allclose(given, by_hand, rtol=0, atol=1e-10)
+
+
+def test_default_times_are_361_over_one_period():
+    omega, tau, c, a = 1e-3, 900.0, 921.6, 7.0
+    exact = linear_periodic_temperature(lambda nu: a * np.cos(nu), t0=270.0, time_constant=tau, mean_motion=omega,
+                                        heat_capacity=c)
+    t = np.linspace(0.0, 2 * np.pi / omega, 361)
+    psi = np.arctan(omega * tau)
+    np.testing.assert_allclose(exact, 270.0 + a * tau / (c * np.sqrt(1 + (omega * tau) ** 2)) * np.cos(omega * t - psi),
+                               rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("periods_per_tau", [1000.0, 5000.0])
+def test_many_time_constants_per_orbit_follow_eq_37(periods_per_tau):
+    # P/τ above 600 splits the scan into several blocks; P/τ = 5000 needs 2500 panels.
+    omega, c, a = 1e-3, 921.6, 7.0
+    tau = 2 * np.pi / omega / periods_per_tau
+    t = np.linspace(0.0, 2 * np.pi / omega, 41)
+    exact = linear_periodic_temperature(lambda nu: a * np.cos(nu), t0=270.0, time_constant=tau, mean_motion=omega,
+                                        heat_capacity=c, time=t)
+    psi = np.arctan(omega * tau)
+    amplitude = a * tau / (c * np.sqrt(1 + (omega * tau) ** 2))
+    np.testing.assert_allclose(exact - 270.0, amplitude * np.cos(omega * t - psi), rtol=0, atol=1e-9 * amplitude)
+
+
+def test_a_load_returning_nan_is_named():
+    with pytest.raises(ValueError) as error:
+        linear_periodic_temperature(lambda nu: nu * np.nan, t0=270.0, time_constant=900.0, mean_motion=1e-3)
+    assert str(error.value).startswith("load(true_anomaly) must be finite (no NaN or infinity), got array of shape")
+
+
+def test_load_modes_defaults_are_beta_zero_and_256_modes():
+    modes = load_modes(SC)
+    assert modes.n_modes == 256
+    assert modes.q0 == pytest.approx(ct.orbit_heat_load(SC, R, 0.0).mean, rel=1e-12)
+
+
+def test_compare_linear_grid(paper):
+    period = paper.periodic.period
+    load = ct.orbit_heat_load(SC, R, 0.0)
+    assert paper.time[0] == 0.0 and paper.time[-1] == pytest.approx(period, rel=1e-15)
+    assert np.all(np.isclose(np.linspace(0.0, period, 721)[:, None], paper.time[None, :], rtol=0, atol=1e-9).any(1))
+    assert np.all(np.isclose((load.breakpoints * period / (2 * np.pi))[:, None], paper.time[None, :],
+                             rtol=0, atol=1e-9).any(1))
+    np.testing.assert_allclose(paper.true_anomaly, 2 * np.pi * paper.time / period, rtol=1e-15)
+    assert paper.heat_capacity == k.HEAT_CAPACITY
+    two = compare_linear(SC, R, samples=2)
+    assert two.time[0] == 0.0 and two.time[-1] == pytest.approx(period, rel=1e-15)
+
+
+def test_mode_sum_uses_the_heat_capacity_given():
+    # Half the paper's C: the 256-mode sum stays within its truncation error of the exact solution.
+    exact = compare_linear(SC, R, heat_capacity=460.8)
+    summed = compare_linear(SC, R, heat_capacity=460.8, modes=load_modes(SC, R, 0.0, 256))
+    assert summed.heat_capacity == 460.8
+    assert np.abs(summed.linear - exact.linear).max() < 0.05
