@@ -345,3 +345,35 @@ def test_closed_ends_of_the_ranges():
     assert linear_time_constant(c, area, t0) == pytest.approx(c / (4 * area * k.STEFAN_BOLTZMANN * t0**3), rel=1e-14)
     times, temps = transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[0.0, 100.0])
     assert list(times) == [0.0, 100.0] and temps[0] == pytest.approx(270.0, abs=1e-12)
+
+
+def test_mean_temperature_and_time_constant_from_the_orbit_mean_load():
+    # Eqs 28 and 32 from Q0 of orbit_load (Eq 29), with the internal power P̄ added to Q0,
+    # and the attitude passed on to the loads; β = 0 by default.
+    sigma, area, c = k.STEFAN_BOLTZMANN, SC.a_eff, k.HEAT_CAPACITY
+    q0 = orbit_heat_load(SC, R, 0.0).mean
+    assert mean_temperature(SC, R) == pytest.approx((q0 / (area * sigma)) ** 0.25, rel=1e-12)
+    t0_p = ((q0 + 5.0) / (area * sigma)) ** 0.25
+    assert mean_temperature(SC, R, 0.0, internal_power=5.0) == pytest.approx(t0_p, rel=1e-12)
+    assert time_constant(SC, R) == pytest.approx(c / (4 * area * sigma * mean_temperature(SC, R) ** 3), rel=1e-12)
+    assert time_constant(SC, R, 0.0, internal_power=5.0) == pytest.approx(c / (4 * area * sigma * t0_p**3), rel=1e-12)
+    q0_sun = orbit_heat_load(SC, R, 0.0, attitude="sun").mean
+    assert abs(q0_sun - q0) > 1.0
+    assert mean_temperature(SC, R, 0.0, attitude="sun") == pytest.approx((q0_sun / (area * sigma)) ** 0.25, rel=1e-12)
+
+
+def test_sweep_with_internal_power_and_attitude_matches_periodic_temperature():
+    betas = np.radians([0.0, 40.0])
+    for kwargs in ({"internal_power": 5.0}, {"attitude": "sun"}):
+        sweep = extremes_vs_beta(SC, R, betas, **kwargs)
+        np.testing.assert_array_equal(sweep.beta, betas)
+        for j, beta in enumerate(betas):
+            one = periodic_temperature(SC, R, beta, **kwargs)
+            assert sweep.t_min[j] == pytest.approx(one.t_min, abs=1e-6)
+            assert sweep.t_max[j] == pytest.approx(one.t_max, abs=1e-6)
+
+
+def test_a_sweep_names_the_bad_spacecraft_by_index():
+    with pytest.raises(ValueError) as error:
+        extremes_vs_beta([3.0], R, [0.0])
+    assert str(error.value) == "spacecraft[0] must be a Spacecraft (see libertad2()), got float"
