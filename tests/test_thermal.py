@@ -377,3 +377,15 @@ def test_a_sweep_names_the_bad_spacecraft_by_index():
     with pytest.raises(ValueError) as error:
         extremes_vs_beta([3.0], R, [0.0])
     assert str(error.value) == "spacecraft[0] must be a Spacecraft (see libertad2()), got float"
+
+
+def test_sweep_with_one_internal_power_per_beta():
+    betas = np.array([0.0, 0.5])
+    sweep = extremes_vs_beta(SC, R, betas, internal_power=[1.0, 2.0])
+    for j, (beta, power) in enumerate(zip(betas, (1.0, 2.0))):
+        one = periodic_temperature(SC, R, beta, internal_power=power)
+        assert (sweep.t_min[j], sweep.t_max[j]) == pytest.approx((one.t_min, one.t_max), abs=1e-6)
+    with pytest.raises(ValueError) as error:
+        extremes_vs_beta(SC, R, betas, internal_power=[1.0, 2.0, 3.0])
+    assert str(error.value) == ("internal_power must be a number or a 1-D array of 2 (one per beta) W, "
+                                "got an array of shape (3,)")
