@@ -17,6 +17,27 @@ R = 7110e3
 THETA_M = np.arccos(k.EARTH_RADIUS / R)
 
 
+@pytest.mark.parametrize("radius", [6478e3, 7110e3, 9000e3, 20000e3])
+def test_nadir_face_at_noon_is_a_one_dimensional_integral(radius):
+    # Sun at the zenith, face to nadir: the integrand of Eq 22 does not depend on φ, so
+    # F̃ = 2 ∫₀^θ_M sin θ cos θ (h cos θ − 1)(h − cos θ) / ρ⁴ dθ with ρ² = 1 + h² − 2h cos θ;
+    # without the cos b_E = cos θ factor the same integral is Eq 16's 1/h².
+    from scipy import integrate
+
+    h = radius / k.EARTH_RADIUS
+    theta_m = np.arccos(1 / h)
+
+    def ring(theta, lit):
+        rho2 = 1 + h * h - 2 * h * np.cos(theta)
+        return 2 * np.sin(theta) * (h * np.cos(theta) - 1) * (h - np.cos(theta)) / rho2**2 * (
+            np.cos(theta) if lit else 1.0)
+
+    albedo = integrate.quad(ring, 0, theta_m, args=(True,), epsabs=1e-13, epsrel=1e-12)[0]
+    assert integrate.quad(ring, 0, theta_m, args=(False,), epsabs=1e-13)[0] == pytest.approx(1 / h**2, rel=1e-10)
+    assert float(ct.albedo_view_factor([0, 0, -1.0], [0, 0, 1.0], radius)) == pytest.approx(albedo, rel=1e-7)
+    assert float(ct.earth_ir_view_factor(0.0, radius)) == pytest.approx(1 / h**2, rel=1e-12)
+
+
 @pytest.mark.parametrize("normal", [[0, 0, -1.0], [0, 1.0, 0], [0, -1.0, 0]])
 def test_fully_lit_cap_follows_cos_nu(normal):
     nu = np.linspace(-(np.pi / 2 - THETA_M), np.pi / 2 - THETA_M, 41)
