@@ -389,3 +389,32 @@ def test_sweep_with_one_internal_power_per_beta():
         extremes_vs_beta(SC, R, betas, internal_power=[1.0, 2.0, 3.0])
     assert str(error.value) == ("internal_power must be a number or a 1-D array of 2 (one per beta) W, "
                                 "got an array of shape (3,)")
+
+
+def test_transient_matches_a_direct_solve_with_callable_power_and_another_sun():
+    # Eq 1 with P(ν) = 2 + cos ν W inside and I_s = 1414 W/m², against DOP853 on
+    # Q_tot(ν) of orbit_heat_load (its solar part piece by piece) plus P.
+    from scipy.integrate import solve_ivp
+
+    from cubesat_thermal.environment import Environment
+
+    env = Environment(solar_irradiance=1414.0)
+    beta = 0.3
+    load = orbit_heat_load(SC, R, beta, environment=env)
+    omega, c, sigma_area = 2 * np.pi / PERIOD, k.HEAT_CAPACITY, k.STEFAN_BOLTZMANN * SC.a_eff
+    edges = load.breakpoints / omega
+    y, direct_t = 265.0, []
+    for n in range(2):
+        for j in range(len(edges) - 1):
+            a, b = n * PERIOD + edges[j], n * PERIOD + edges[j + 1]
+            sol = solve_ivp(lambda t, T, j=j: (load(omega * t, piece=j) + 2.0 + np.cos(omega * t)
+                                               - sigma_area * T**4) / c,
+                            (a, b), [y], method="DOP853", rtol=1e-11, atol=1e-9, dense_output=True)
+            y = sol.y[0, -1]
+            direct_t.append((a, b, sol.sol))
+    times = np.linspace(0.0, 2 * PERIOD, 13)
+    direct = np.array([next(f(t)[0] for a, b, f in direct_t if a <= t <= b) for t in times])
+    _, ours = transient_temperature(SC, R, beta, 2 * PERIOD, 265.0, times=times, environment=env,
+                                    internal_power=lambda nu: 2.0 + np.cos(nu))
+    np.testing.assert_allclose(ours, direct, rtol=0, atol=2e-3)
+    assert np.ptp(direct) > 10.0
