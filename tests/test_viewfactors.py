@@ -17,7 +17,7 @@ R = 7110e3
 THETA_M = np.arccos(k.EARTH_RADIUS / R)
 
 
-@pytest.mark.parametrize("radius", [6478e3, 7110e3, 9000e3, 20000e3])
+@pytest.mark.parametrize("radius", [6478e3, 7110e3, 9000e3, 20000e3, 60000e3])
 def test_nadir_face_at_noon_is_a_one_dimensional_integral(radius):
     # Sun at the zenith, face to nadir: the integrand of Eq 22 does not depend on φ, so
     # F̃ = 2 ∫₀^θ_M sin θ cos θ (h cos θ − 1)(h − cos θ) / ρ⁴ dθ with ρ² = 1 + h² − 2h cos θ;
