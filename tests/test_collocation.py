@@ -190,3 +190,23 @@ def test_no_module_imports_another_modules_private_names():
                 offenders += [f"{path.name}: {node.module}.{a.name}" for a in node.names
                               if a.name.startswith("_") and not a.name.startswith("__")]
     assert not [o for o in offenders if o.split(": ")[1].split(".")[0] in ("thermal", "orbit_load", "collocation")]
+
+
+def test_hermite_simpson_meets_its_collocation_equations():
+    # A varying load on 64 steps: the returned nodes, midpoints and rates satisfy the
+    # Hermite–Simpson equations of the docstring to rounding, with f = (Q − σA T⁴)/C.
+    n, c, sigma_area = 64, 921.6, 5.670374419e-8 * 0.05
+    h = np.full(n, 5966.0 / n)
+    nu = 2 * np.pi * np.arange(n + 1) / n
+    q_of = lambda x: 16.0 + 12.0 * np.cos(x) + 3.0 * np.sin(2 * x)          # noqa: E731
+    qs, qe, qm = q_of(nu[:-1]), q_of(nu[1:]), q_of(0.5 * (nu[:-1] + nu[1:]))
+    t, tm, fs, fe = co.hermite_simpson(h, qs, qm, qe, np.array(sigma_area), np.array(c), np.array(270.0),
+                                       tolerance=1e-10)
+    te = np.roll(t, -1)
+    np.testing.assert_allclose(fs, (qs - sigma_area * t**4) / c, rtol=1e-13)
+    np.testing.assert_allclose(fe, (qe - sigma_area * te**4) / c, rtol=1e-13)
+    np.testing.assert_allclose(tm, 0.5 * (t + te) + h * (fs - fe) / 8, rtol=1e-14)
+    fm = (qm - sigma_area * tm**4) / c
+    residual = te - t - h * (fs + 4 * fm + fe) / 6
+    assert np.abs(residual).max() < 1e-9
+    assert np.ptp(t) > 5.0
