@@ -243,3 +243,42 @@ def test_explorer_draws():
     e = ct.widgets.InsulationExplorer(draw=True)
     assert len(e.live.figure.axes) == 3
     plt.close("all")
+
+
+def _periodic(**kwargs):
+    return two_node_periodic(SC, R, 0.0, **({"shell_heat_capacity": HALF, "component_heat_capacity": HALF} | MLI
+                                           | kwargs))
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: _periodic(shell_heat_capacity=0.0), "shell_heat_capacity must lie in (0, inf) J/K, got 0.0"),
+    (lambda: _periodic(shell_heat_capacity=np.inf), "shell_heat_capacity must be finite (no NaN or infinity), got inf"),
+    (lambda: _periodic(component_heat_capacity=0.0), "component_heat_capacity must lie in (0, inf) J/K, got 0.0"),
+    (lambda: _periodic(conductance=-1.0), "conductance must lie in [0, inf) W/K, got -1.0"),
+    (lambda: _periodic(radiative_coupling=-1.0), "radiative_coupling must lie in [0, inf) m² (A_r ε_r), got -1.0"),
+    (lambda: _periodic(conductance=0.0, radiative_coupling=0.0),
+     "conductance and radiative_coupling cannot both be zero: the components would be cut off from the shell, "
+     "and their temperature would be any constant"),
+    (lambda: _periodic(heat_load=3.0), "heat_load must hold one OrbitHeatLoad (orbit_load.orbit_heat_load) per beta, "
+     "1 in all"),
+    (lambda: _periodic(heat_load=ct.orbit_heat_load(SC, R, 0.3)),
+     "heat_load must be the loads of this spacecraft at this radius and beta (got radius 7.11e+06 m, beta 0.3 rad)"),
+    (lambda: two_node_extremes_vs_beta(SC, R, [0.0, 0.5], HALF, HALF, **MLI, heat_loads=3.0),
+     "heat_loads must hold one OrbitHeatLoad (orbit_load.orbit_heat_load) per beta, got float"),
+    (lambda: two_node_extremes_vs_beta(SC, R, [0.0, 0.5], HALF, HALF, **MLI,
+                                       heat_loads=[ct.orbit_heat_load(SC, R, 0.0)]),
+     "heat_loads must hold one OrbitHeatLoad (orbit_load.orbit_heat_load) per beta, 2 in all"),
+    (lambda: two_node_year(SC, 3.0, LAUNCH, [0.0]), "orbit must be a CircularOrbit, got 3.0"),
+    (lambda: two_node_year(3.0, ORBIT, LAUNCH, [0.0]), "spacecraft must be a Spacecraft (see libertad2()), got float"),
+])
+def test_bad_input_messages_in_full(call, message):
+    with pytest.raises(ValueError) as error:
+        call()
+    assert str(error.value) == message
+
+
+def test_one_coupling_alone_is_enough():
+    # G = 0 with A_r ε_r > 0, or A_r ε_r = 0 with G > 0: the closed ends of the ranges.
+    for kwargs in ({"conductance": 0.0}, {"radiative_coupling": 0.0}):
+        solved = _periodic(**kwargs)
+        assert np.all(np.isfinite(solved.component_temperature)) and np.ptp(solved.component_temperature) > 0.1
