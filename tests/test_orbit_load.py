@@ -160,3 +160,34 @@ def test_sampled_load_steps_at_the_eclipse_edges():
     for bad in (0, -1.0, float("nan"), "4", None):
         with pytest.raises(ValueError, match="samples_per_degree"):
             load.sampled(bad)
+
+
+@pytest.mark.parametrize("samples, message", [
+    (8, "albedo_samples must lie in [9, inf), got 8"),
+    (10, "albedo_samples must be an odd integer >= 9, got 10"),
+    (9.5, "albedo_samples must be an odd integer >= 9, got 9.5"),
+])
+def test_bad_albedo_samples_messages_in_full(samples, message):
+    with pytest.raises(ValueError) as error:
+        ct.orbit_heat_load(ct.libertad2(), 7110e3, 0.0, samples)
+    assert str(error.value) == message
+
+
+@pytest.mark.parametrize("bad", [0, -1.0, np.nan, "4", None])
+def test_bad_samples_per_degree_message(bad):
+    load = ct.orbit_heat_load(ct.libertad2(), 7110e3, 0.0)
+    with pytest.raises(ValueError) as error:
+        load.sampled_pieces(bad)
+    assert str(error.value) == f"samples_per_degree must be a positive number, got {bad!r}"
+
+
+def test_sampled_pieces_default_to_four_samples_a_degree():
+    load = ct.orbit_heat_load(ct.libertad2(), 7110e3, 0.0)
+    nu, piece = load.sampled_pieces()
+    for j in range(len(load.breakpoints) - 1):
+        step = np.degrees(np.diff(nu[piece == j]))
+        width = np.degrees(load.breakpoints[j + 1] - load.breakpoints[j])
+        assert nu[piece == j][0] == load.breakpoints[j] and nu[piece == j][-1] == load.breakpoints[j + 1]
+        assert np.all(step <= 0.25 + 1e-12)
+        if width > 5.0:
+            assert np.all(step > 0.24)
