@@ -91,3 +91,32 @@ def test_solar_and_albedo_loads_are_proportional_to_the_irradiance(sky):
     np.testing.assert_allclose(bright.solar, base.solar * 1413.0 / 1367.0, rtol=1e-13)
     np.testing.assert_allclose(bright.albedo, base.albedo * 1413.0 / 1367.0, rtol=1e-13)
     np.testing.assert_array_equal(bright.earth_ir, base.earth_ir)
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: ct.heat_loads(3.0, R, 0.0, [0.0]), "spacecraft must be a Spacecraft (see libertad2()), got float"),
+    (lambda: ct.heat_loads(SC, 6e6, 0.0, [0.0]),
+     "radius must lie in (6.378e+06, inf) m (Earth's radius is 6378 km), got 6000000.0"),
+    (lambda: ct.heat_loads(SC, R, 2.0, [0.0]), "beta must lie in [-1.5708, 1.5708] rad, got 2.0"),
+    (lambda: ct.heat_loads(SC, R, [0.0, 0.1], [0.0]),
+     "beta must be a single number, rad in [-pi/2, pi/2], got an array of shape (2,)"),
+    (lambda: ct.heat_loads(SC, R, 0.0, [[0.0]]), "true_anomaly must be a number or a 1-D array, got shape (1, 1)"),
+    (lambda: ct.heat_loads(SC, R, 0.0, [0.0], environment=3.0),
+     "environment must be an Environment (e.g. Environment.paper()), got float"),
+    (lambda: ct.heat_loads(SC, R, 0.0, [0.0], attitude="spin"),
+     "attitude must be one of nadir, sun, tumbling, got 'spin'"),
+    (lambda: ct.load_factors(SC, R, 0.0, [0.0]).loads(3.0),
+     "spacecraft must be a Spacecraft (see libertad2()), got float"),
+])
+def test_bad_input_messages_in_full(call, message):
+    with pytest.raises(ValueError) as error:
+        call()
+    assert str(error.value) == message
+
+
+def test_face_tilts_from_nadir():
+    # Bottom 0, the four sides π/2, top π.
+    from cubesat_thermal.fluxes import face_tilts
+
+    tilts = face_tilts(SC)
+    assert sorted(np.round(np.degrees(tilts), 9)) == [0.0, 90.0, 90.0, 90.0, 90.0, 180.0]
