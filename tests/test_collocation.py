@@ -67,6 +67,30 @@ def test_periodic_recurrence_with_negative_factors_and_a_leading_shape():
         np.testing.assert_allclose(_loop(a[i], b[i], x[i, 0])[1:], np.append(x[i, 1:], x[i, 0]), atol=1e-12)
 
 
+def test_periodic_recurrence_with_a_tiny_last_factor_or_a_zero_one():
+    # Π a below 1e-250 only at the last factor, and a factor exactly 0 (x_{k+1} = b_k
+    # there): still the periodic orbit of the loop, and no numpy warning on the way.
+    import warnings
+
+    for last in (1e-300, 0.0):
+        a = np.append(RNG.uniform(0.5, 0.9, size=30), last)
+        b = RNG.normal(size=31)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            x = co.periodic_recurrence(a, b)
+        assert x[0] == pytest.approx(b[-1], abs=1e-12)            # x_0 = a_30 x_30 + b_30 ≈ b_30
+        np.testing.assert_allclose(_loop(a, b, x[0])[1:], np.append(x[1:], x[0]), rtol=1e-10, atol=1e-12)
+
+
+def test_periodic_recurrence_with_zero_factors_by_hand():
+    # x1 = 0.5 x0 + 1, x2 = 0 x1 + 2 = 2, x3 = 0.5·2 + 3 = 4, x0 = 0.7·4 + 4 = 6.8, x1 = 4.4;
+    # a row with two zero factors: x1 = 1, x2 = 0, x3 = 2, x0 = 0.2·2 − 1 = −0.6.
+    a = np.array([[0.5, 0.0, 0.5, 0.7], [0.0, 0.0, -0.3, 0.2]])
+    b = np.array([[1.0, 2.0, 3.0, 4.0], [1.0, 0.0, 2.0, -1.0]])
+    np.testing.assert_allclose(co.periodic_recurrence(a, b), [[6.8, 4.4, 2.0, 4.0], [-0.6, 1.0, 0.0, 2.0]],
+                               rtol=1e-12, atol=1e-15)
+
+
 def test_periodic_affine_recurrence_is_the_periodic_orbit_of_the_loop():
     a = 0.4 * RNG.normal(size=(37, 2, 2))
     b = RNG.normal(size=(37, 2))

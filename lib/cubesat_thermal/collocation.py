@@ -132,6 +132,9 @@ def periodic_recurrence(a, b):
             x[..., :1] = x0
             x[..., 1:] = prod[..., :-1] * x0 + y[..., :-1]
             return x
+    # A factor a_k = 0 cuts the chain (x_{k+1} = b_k), which the products below cannot
+    # carry (0 · ∞); the smallest normal float in its place gives the same x to rounding.
+    a = np.where(a == 0.0, np.finfo(float).tiny, a)
     sign = np.sign(a)
     with np.errstate(divide="ignore"):
         log_a = np.log(np.abs(a))
