@@ -191,3 +191,63 @@ def test_sampled_pieces_default_to_four_samples_a_degree():
         assert np.all(step <= 0.25 + 1e-12)
         if width > 5.0:
             assert np.all(step > 0.24)
+
+
+def _lopsided():
+    """Libertad 2 with a dark front and a bright rear: Q(ν) is no longer even in ν."""
+    import dataclasses
+
+    faces = [dataclasses.replace(f, absorptivity={"front": 0.9, "rear": 0.1}.get(f.name, f.absorptivity))
+             for f in ct.libertad2().faces]
+    return ct.Spacecraft(tuple(faces))
+
+
+@pytest.mark.parametrize("attitude", ["nadir", "sun"])
+def test_the_orbit_load_is_the_direct_heat_load_for_an_uneven_box(attitude):
+    # OrbitHeatLoad against heat_loads evaluated face by face at each ν: the solar part
+    # exactly, the albedo (and a varying Earth IR) within their interpolants' error.
+    sc, beta = _lopsided(), 0.5
+    load = orbit_heat_load(sc, R, beta, attitude=attitude)
+    nu = np.radians(np.arange(0.5, 360.0, 7.0))
+    direct = ct.heat_loads(sc, R, beta, nu, attitude=attitude)
+    np.testing.assert_allclose(load.solar(nu), direct.solar.sum(axis=1), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(load.albedo(nu), direct.albedo.sum(axis=1), rtol=0, atol=2e-3)
+    np.testing.assert_allclose(load(nu), direct.total, rtol=0, atol=3e-3)
+    odd = load.albedo(nu) - load.albedo(-nu)
+    assert np.abs(odd).max() > 0.05                               # the sine terms matter here
+
+
+def test_the_orbit_load_is_computed_in_double_precision():
+    load = orbit_heat_load(_lopsided(), R, 0.5, attitude="sun")
+    nu32 = np.radians(np.arange(1.0, 360.0, 13.0)).astype(np.float32)
+    nu64 = nu32.astype(np.float64)
+    for f in (load, load.solar, load.albedo, load.earth_ir_variation, load.piece):
+        np.testing.assert_array_equal(f(nu32), f(nu64))
+
+
+def test_an_anomaly_that_rounds_to_two_pi_is_in_the_last_piece():
+    load = orbit_heat_load(ct.libertad2(), R, 0.0)
+    assert np.mod(-1e-17, 2 * np.pi) == 2 * np.pi
+    assert load.piece(-1e-17) == len(load.breakpoints) - 2
+    assert float(load(-1e-17)) == pytest.approx(float(load(2 * np.pi - 1e-9)), abs=1e-6)
+
+
+def test_sampled_defaults_to_four_samples_a_degree():
+    load = ct.orbit_heat_load(ct.libertad2(), 7110e3, 0.0)
+    nu, q = load.sampled()
+    widths = np.diff(np.degrees(load.breakpoints))
+    # max(2, ⌈4Δ⌉ + 1) samples on a piece of Δ degrees, Δ = 90, 26.2, 127.6, 26.2, 90 here.
+    assert len(nu) == len(q) == sum(max(2, int(np.ceil(4 * w)) + 1) for w in widths)
+    step = np.degrees(np.diff(nu))
+    step = step[step > 0]
+    assert np.all(step <= 0.25 + 1e-12) and np.all(step > 0.249)
+
+
+def test_load_geometry_check_names_the_spacecraft():
+    geometry = load_geometry(ct.libertad2(), R, 0.0)
+    with pytest.raises(ValueError) as error:
+        geometry.check(3.0)
+    assert str(error.value) == "spacecraft must be a Spacecraft (see libertad2()), got float"
+    with pytest.raises(ValueError) as error:
+        geometry.check(3.0, "spacecraft[2]")
+    assert str(error.value) == "spacecraft[2] must be a Spacecraft (see libertad2()), got float"
