@@ -72,7 +72,7 @@ def test_periodic_recurrence_with_a_tiny_last_factor_or_a_zero_one():
     # there): still the periodic orbit of the loop, and no numpy warning on the way.
     import warnings
 
-    for last in (1e-300, 0.0):
+    for last in (1e-300, 1e-320, 0.0):
         a = np.append(RNG.uniform(0.5, 0.9, size=30), last)
         b = RNG.normal(size=31)
         with warnings.catch_warnings():
