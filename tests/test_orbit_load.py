@@ -251,3 +251,17 @@ def test_load_geometry_check_names_the_spacecraft():
     with pytest.raises(ValueError) as error:
         geometry.check(3.0, "spacecraft[2]")
     assert str(error.value) == "spacecraft[2] must be a Spacecraft (see libertad2()), got float"
+
+
+def test_harvested_power_is_the_sunlight_on_the_cells_times_their_fraction():
+    # f_c η times the solar and albedo factors of each face (heat_loads per unit α: the
+    # load factors), no Earth IR, against load_factors face by face at each ν.
+    sc, beta = ct.libertad2(), 0.3
+    harvested = load_geometry(sc, R, beta).harvested(sc)
+    nu = np.radians(np.arange(0.5, 360.0, 11.0))
+    factors = ct.load_factors(sc, R, beta, nu)
+    expected = (factors.solar + factors.albedo) @ sc.electric_fraction
+    assert np.max(expected) > 1.0
+    np.testing.assert_allclose(harvested(nu), expected, rtol=0, atol=2e-3)
+    assert harvested.earth_ir == 0.0
+    assert harvested.effective_area == sc.a_eff
