@@ -120,3 +120,20 @@ def test_face_tilts_from_nadir():
 
     tilts = face_tilts(SC)
     assert sorted(np.round(np.degrees(tilts), 9)) == [0.0, 90.0, 90.0, 90.0, 90.0, 180.0]
+
+
+def test_a_normal_a_hair_longer_than_one_still_has_a_tilt():
+    # The face check accepts |n| = 1 to np.isclose; a bottom normal of length 1 + 1e-10
+    # is still 0 from nadir (and a top one π), not NaN.
+    import dataclasses
+
+    from cubesat_thermal.fluxes import face_tilts
+
+    faces = [dataclasses.replace(f, normal=tuple(np.array(f.normal) * (1 + 1e-10))) for f in SC.faces]
+    tilts = face_tilts(ct.Spacecraft(tuple(faces)))
+    assert sorted(np.round(np.degrees(tilts), 6)) == [0.0, 90.0, 90.0, 90.0, 90.0, 180.0]
+
+
+def test_heat_loads_carry_the_anomalies_asked_for():
+    nu = np.radians([0.0, 45.0, 200.0])
+    np.testing.assert_array_equal(ct.heat_loads(SC, R, 0.2, nu).true_anomaly, nu)
