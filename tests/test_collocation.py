@@ -67,6 +67,30 @@ def test_periodic_recurrence_with_negative_factors_and_a_leading_shape():
         np.testing.assert_allclose(_loop(a[i], b[i], x[i, 0])[1:], np.append(x[i, 1:], x[i, 0]), atol=1e-12)
 
 
+def test_periodic_recurrence_with_a_tiny_last_factor_or_a_zero_one():
+    # Π a below 1e-250 only at the last factor, and a factor exactly 0 (x_{k+1} = b_k
+    # there): still the periodic orbit of the loop, and no numpy warning on the way.
+    import warnings
+
+    for last in (1e-300, 1e-320, 0.0):
+        a = np.append(RNG.uniform(0.5, 0.9, size=30), last)
+        b = RNG.normal(size=31)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            x = co.periodic_recurrence(a, b)
+        assert x[0] == pytest.approx(b[-1], abs=1e-12)            # x_0 = a_30 x_30 + b_30 ≈ b_30
+        np.testing.assert_allclose(_loop(a, b, x[0])[1:], np.append(x[1:], x[0]), rtol=1e-10, atol=1e-12)
+
+
+def test_periodic_recurrence_with_zero_factors_by_hand():
+    # x1 = 0.5 x0 + 1, x2 = 0 x1 + 2 = 2, x3 = 0.5·2 + 3 = 4, x0 = 0.7·4 + 4 = 6.8, x1 = 4.4;
+    # a row with two zero factors: x1 = 1, x2 = 0, x3 = 2, x0 = 0.2·2 − 1 = −0.6.
+    a = np.array([[0.5, 0.0, 0.5, 0.7], [0.0, 0.0, -0.3, 0.2]])
+    b = np.array([[1.0, 2.0, 3.0, 4.0], [1.0, 0.0, 2.0, -1.0]])
+    np.testing.assert_allclose(co.periodic_recurrence(a, b), [[6.8, 4.4, 2.0, 4.0], [-0.6, 1.0, 0.0, 2.0]],
+                               rtol=1e-12, atol=1e-15)
+
+
 def test_periodic_affine_recurrence_is_the_periodic_orbit_of_the_loop():
     a = 0.4 * RNG.normal(size=(37, 2, 2))
     b = RNG.normal(size=(37, 2))
@@ -190,3 +214,23 @@ def test_no_module_imports_another_modules_private_names():
                 offenders += [f"{path.name}: {node.module}.{a.name}" for a in node.names
                               if a.name.startswith("_") and not a.name.startswith("__")]
     assert not [o for o in offenders if o.split(": ")[1].split(".")[0] in ("thermal", "orbit_load", "collocation")]
+
+
+def test_hermite_simpson_meets_its_collocation_equations():
+    # A varying load on 64 steps: the returned nodes, midpoints and rates satisfy the
+    # Hermite–Simpson equations of the docstring to rounding, with f = (Q − σA T⁴)/C.
+    n, c, sigma_area = 64, 921.6, 5.670374419e-8 * 0.05
+    h = np.full(n, 5966.0 / n)
+    nu = 2 * np.pi * np.arange(n + 1) / n
+    q_of = lambda x: 16.0 + 12.0 * np.cos(x) + 3.0 * np.sin(2 * x)          # noqa: E731
+    qs, qe, qm = q_of(nu[:-1]), q_of(nu[1:]), q_of(0.5 * (nu[:-1] + nu[1:]))
+    t, tm, fs, fe = co.hermite_simpson(h, qs, qm, qe, np.array(sigma_area), np.array(c), np.array(270.0),
+                                       tolerance=1e-10)
+    te = np.roll(t, -1)
+    np.testing.assert_allclose(fs, (qs - sigma_area * t**4) / c, rtol=1e-13)
+    np.testing.assert_allclose(fe, (qe - sigma_area * te**4) / c, rtol=1e-13)
+    np.testing.assert_allclose(tm, 0.5 * (t + te) + h * (fs - fe) / 8, rtol=1e-14)
+    fm = (qm - sigma_area * tm**4) / c
+    residual = te - t - h * (fs + 4 * fm + fe) / 6
+    assert np.abs(residual).max() < 1e-9
+    assert np.ptp(t) > 5.0

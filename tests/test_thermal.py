@@ -11,7 +11,9 @@ import cubesat_thermal as ct
 from cubesat_thermal import constants as k
 from cubesat_thermal.orbit_load import load_breakpoints, orbit_heat_load
 from cubesat_thermal.thermal import (
+    equilibrium_temperature,
     extremes_vs_beta,
+    linear_time_constant,
     mean_temperature,
     periodic_temperature,
     time_constant,
@@ -302,3 +304,117 @@ def test_irradiance_raises_t0_as_its_fourth_root_of_the_sunlit_share(sky):
     predicted = low.t0 * ((1 + sunlit * (1413.9 / 1322.4 - 1)) ** 0.25)
     assert high.t0 == pytest.approx(predicted, rel=1e-9)                # Eq 28, exactly
     assert high.t0 - low.t0 == pytest.approx(3.97, abs=0.01)        # aphelion to perihelion, beta = 0
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: equilibrium_temperature(-1.0, 0.1), "mean_load must lie in [0, inf) W, got -1.0"),
+    (lambda: equilibrium_temperature(1.0, 0.0), "effective_area must lie in (0, inf) m², got 0.0"),
+    (lambda: linear_time_constant(0.0, 0.1, 270.0), "heat_capacity must lie in (0, inf) J/K, got 0.0"),
+    (lambda: linear_time_constant(900.0, 0.0, 270.0), "effective_area must lie in (0, inf) m², got 0.0"),
+    (lambda: linear_time_constant(900.0, 0.1, 0.0), "t0 must lie in (0, inf) K, got 0.0"),
+    (lambda: time_constant(SC, R, 0.0, 0.0), "heat_capacity must lie in (0, inf) J/K, got 0.0"),
+    (lambda: transient_temperature(SC, R, 0.0, 0.0, 270.0), "t_end must lie in (0, inf) s, got 0.0"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 0.0), "t_initial must lie in (0, inf) K, got 0.0"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[[1.0]]),
+     "times must be a non-empty 1-D array of times in [0, t_end] = [0, 100] s, got shape (1, 1)"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[]),
+     "times must be a non-empty 1-D array of times in [0, t_end] = [0, 100] s, got shape (0,)"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[-1.0, 50.0]),
+     "times must be a non-empty 1-D array of times in [0, t_end] = [0, 100] s, got values in [-1, 50]"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[50.0, 200.0]),
+     "times must be a non-empty 1-D array of times in [0, t_end] = [0, 100] s, got values in [50, 200]"),
+    (lambda: transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[np.nan]),
+     "times must be finite (no NaN or infinity), got [nan]"),
+    (lambda: extremes_vs_beta(3.0, R, [0.0]), "spacecraft must be a Spacecraft or a sequence of them, got float"),
+    (lambda: extremes_vs_beta([], R, [0.0]),
+     "spacecraft must be a Spacecraft or a non-empty sequence of them, got an empty sequence"),
+    (lambda: extremes_vs_beta(SC, R, [0.0], 0.0), "heat_capacity must lie in (0, inf) J/K, got 0.0"),
+])
+def test_bad_input_messages_in_full(call, message):
+    with pytest.raises(ValueError) as error:
+        call()
+    assert str(error.value) == message
+
+
+def test_closed_ends_of_the_ranges():
+    # Q0 = 0 is allowed (T0 = 0 by Eq 28), and output times at 0 and t_end exactly.
+    assert equilibrium_temperature(0.0, 0.1) == 0.0
+    q0, area = 25.0, 0.06
+    assert equilibrium_temperature(q0, area) == pytest.approx((q0 / (area * k.STEFAN_BOLTZMANN)) ** 0.25, rel=1e-14)
+    c, t0 = 921.6, 280.0
+    assert linear_time_constant(c, area, t0) == pytest.approx(c / (4 * area * k.STEFAN_BOLTZMANN * t0**3), rel=1e-14)
+    times, temps = transient_temperature(SC, R, 0.0, 100.0, 270.0, times=[0.0, 100.0])
+    assert list(times) == [0.0, 100.0] and temps[0] == pytest.approx(270.0, abs=1e-12)
+
+
+def test_mean_temperature_and_time_constant_from_the_orbit_mean_load():
+    # Eqs 28 and 32 from Q0 of orbit_load (Eq 29), with the internal power P̄ added to Q0,
+    # and the attitude passed on to the loads; β = 0 by default.
+    sigma, area, c = k.STEFAN_BOLTZMANN, SC.a_eff, k.HEAT_CAPACITY
+    q0 = orbit_heat_load(SC, R, 0.0).mean
+    assert mean_temperature(SC, R) == pytest.approx((q0 / (area * sigma)) ** 0.25, rel=1e-12)
+    t0_p = ((q0 + 5.0) / (area * sigma)) ** 0.25
+    assert mean_temperature(SC, R, 0.0, internal_power=5.0) == pytest.approx(t0_p, rel=1e-12)
+    assert time_constant(SC, R) == pytest.approx(c / (4 * area * sigma * mean_temperature(SC, R) ** 3), rel=1e-12)
+    assert time_constant(SC, R, 0.0, internal_power=5.0) == pytest.approx(c / (4 * area * sigma * t0_p**3), rel=1e-12)
+    q0_sun = orbit_heat_load(SC, R, 0.0, attitude="sun").mean
+    assert abs(q0_sun - q0) > 1.0
+    assert mean_temperature(SC, R, 0.0, attitude="sun") == pytest.approx((q0_sun / (area * sigma)) ** 0.25, rel=1e-12)
+
+
+def test_sweep_with_internal_power_and_attitude_matches_periodic_temperature():
+    betas = np.radians([0.0, 40.0])
+    for kwargs in ({"internal_power": 5.0}, {"attitude": "sun"}):
+        sweep = extremes_vs_beta(SC, R, betas, **kwargs)
+        np.testing.assert_array_equal(sweep.beta, betas)
+        for j, beta in enumerate(betas):
+            one = periodic_temperature(SC, R, beta, **kwargs)
+            assert sweep.t_min[j] == pytest.approx(one.t_min, abs=1e-6)
+            assert sweep.t_max[j] == pytest.approx(one.t_max, abs=1e-6)
+
+
+def test_a_sweep_names_the_bad_spacecraft_by_index():
+    with pytest.raises(ValueError) as error:
+        extremes_vs_beta([3.0], R, [0.0])
+    assert str(error.value) == "spacecraft[0] must be a Spacecraft (see libertad2()), got float"
+
+
+def test_sweep_with_one_internal_power_per_beta():
+    betas = np.array([0.0, 0.5])
+    sweep = extremes_vs_beta(SC, R, betas, internal_power=[1.0, 2.0])
+    for j, (beta, power) in enumerate(zip(betas, (1.0, 2.0))):
+        one = periodic_temperature(SC, R, beta, internal_power=power)
+        assert (sweep.t_min[j], sweep.t_max[j]) == pytest.approx((one.t_min, one.t_max), abs=1e-6)
+    with pytest.raises(ValueError) as error:
+        extremes_vs_beta(SC, R, betas, internal_power=[1.0, 2.0, 3.0])
+    assert str(error.value) == ("internal_power must be a number or a 1-D array of 2 (one per beta) W, "
+                                "got an array of shape (3,)")
+
+
+def test_transient_matches_a_direct_solve_with_callable_power_and_another_sun():
+    # Eq 1 with P(ν) = 2 + cos ν W inside and I_s = 1414 W/m², against DOP853 on
+    # Q_tot(ν) of orbit_heat_load (its solar part piece by piece) plus P.
+    from scipy.integrate import solve_ivp
+
+    from cubesat_thermal.environment import Environment
+
+    env = Environment(solar_irradiance=1414.0)
+    beta = 0.3
+    load = orbit_heat_load(SC, R, beta, environment=env)
+    omega, c, sigma_area = 2 * np.pi / PERIOD, k.HEAT_CAPACITY, k.STEFAN_BOLTZMANN * SC.a_eff
+    edges = load.breakpoints / omega
+    y, direct_t = 265.0, []
+    for n in range(2):
+        for j in range(len(edges) - 1):
+            a, b = n * PERIOD + edges[j], n * PERIOD + edges[j + 1]
+            sol = solve_ivp(lambda t, T, j=j: (load(omega * t, piece=j) + 2.0 + np.cos(omega * t)
+                                               - sigma_area * T**4) / c,
+                            (a, b), [y], method="DOP853", rtol=1e-11, atol=1e-9, dense_output=True)
+            y = sol.y[0, -1]
+            direct_t.append((a, b, sol.sol))
+    times = np.linspace(0.0, 2 * PERIOD, 13)
+    direct = np.array([next(f(t)[0] for a, b, f in direct_t if a <= t <= b) for t in times])
+    _, ours = transient_temperature(SC, R, beta, 2 * PERIOD, 265.0, times=times, environment=env,
+                                    internal_power=lambda nu: 2.0 + np.cos(nu))
+    np.testing.assert_allclose(ours, direct, rtol=0, atol=2e-3)
+    assert np.ptp(direct) > 10.0

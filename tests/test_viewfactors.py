@@ -17,6 +17,27 @@ R = 7110e3
 THETA_M = np.arccos(k.EARTH_RADIUS / R)
 
 
+@pytest.mark.parametrize("radius", [6478e3, 7110e3, 9000e3, 20000e3, 60000e3])
+def test_nadir_face_at_noon_is_a_one_dimensional_integral(radius):
+    # Sun at the zenith, face to nadir: the integrand of Eq 22 does not depend on φ, so
+    # F̃ = 2 ∫₀^θ_M sin θ cos θ (h cos θ − 1)(h − cos θ) / ρ⁴ dθ with ρ² = 1 + h² − 2h cos θ;
+    # without the cos b_E = cos θ factor the same integral is Eq 16's 1/h².
+    from scipy import integrate
+
+    h = radius / k.EARTH_RADIUS
+    theta_m = np.arccos(1 / h)
+
+    def ring(theta, lit):
+        rho2 = 1 + h * h - 2 * h * np.cos(theta)
+        return 2 * np.sin(theta) * (h * np.cos(theta) - 1) * (h - np.cos(theta)) / rho2**2 * (
+            np.cos(theta) if lit else 1.0)
+
+    albedo = integrate.quad(ring, 0, theta_m, args=(True,), epsabs=1e-13, epsrel=1e-12)[0]
+    assert integrate.quad(ring, 0, theta_m, args=(False,), epsabs=1e-13)[0] == pytest.approx(1 / h**2, rel=1e-10)
+    assert float(ct.albedo_view_factor([0, 0, -1.0], [0, 0, 1.0], radius)) == pytest.approx(albedo, rel=1e-7)
+    assert float(ct.earth_ir_view_factor(0.0, radius)) == pytest.approx(1 / h**2, rel=1e-12)
+
+
 @pytest.mark.parametrize("normal", [[0, 0, -1.0], [0, 1.0, 0], [0, -1.0, 0]])
 def test_fully_lit_cap_follows_cos_nu(normal):
     nu = np.linspace(-(np.pi / 2 - THETA_M), np.pi / 2 - THETA_M, 41)
@@ -76,3 +97,21 @@ def test_ir_view_factor_vectorised_and_continuous():
     assert f.shape == tilt.shape
     assert np.all(np.diff(f) <= 1e-15)               # falls as the face turns away
     assert np.max(np.abs(np.diff(f))) < 2e-3         # no jump at the regime boundaries
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: ct.earth_ir_view_factor(-0.1, R), "tilt must lie in [0, 3.14159] rad, got -0.1"),
+    (lambda: ct.earth_ir_view_factor(0.1, 6e6),
+     "radius must lie in (6.378e+06, inf) m (Earth's radius is 6378 km), got 6000000.0"),
+    (lambda: ct.albedo_view_factor([0, 0, 2.0], [0, 0, 1.0], R),
+     "normal must be unit vectors (length 1), got lengths np.float64(2.0)"),
+    (lambda: ct.albedo_view_factor([0, 0, 1.0], [0, 1.0], R), "sun must have shape (..., 3), got shape (2,)"),
+    (lambda: ct.albedo_view_factor(np.tile([0, 0, 1.0], (2, 1)), np.tile([0, 0, 1.0], (3, 1)), R),
+     "normal and sun must broadcast together, got shapes (2, 3) and (3, 3)"),
+    (lambda: ct.albedo_view_factor([0, 0, -1.0], [0, 0, 1.0], 6e6),
+     "radius must lie in (6.378e+06, inf) m (Earth's radius is 6378 km), got 6000000.0"),
+])
+def test_bad_input_messages_in_full(call, message):
+    with pytest.raises(ValueError) as error:
+        call()
+    assert str(error.value) == message
