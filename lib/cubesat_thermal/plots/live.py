@@ -198,17 +198,29 @@ def _fingerprint(artist):
     return id(artist), True, hash(np.ascontiguousarray(data, dtype=float).tobytes())
 
 
-def rounded_limits(low, high, unit, pad=0.06):
+def rounded_limits(low, high, unit, pad=0.06, keep=None):
     """Axis limits around data from ``low`` to ``high``: widened by ``pad`` of the span
     (of at least one ``unit``) on each side, then out to whole multiples of ``unit``, so
     that a small change of the data leaves the axis where it was (a steady picture, and
-    a kept static picture, see :class:`LiveFigure`).
+    a kept static picture, see :class:`LiveFigure`). With ``keep``, the axis's present
+    limits, those are kept while they hold the widened data and span at most half as
+    much again as the new limits would: a slider swept across a range redraws the axis
+    a few times, not at every crossing of a whole ``unit``.
 
     >>> rounded_limits(12.3, 47.9, 5.0)
     (10.0, 55.0)
+    >>> rounded_limits(14.0, 47.9, 5.0, keep=(10.0, 55.0))
+    (10.0, 55.0)
+    >>> rounded_limits(30.0, 47.9, 5.0, keep=(10.0, 55.0))
+    (25.0, 50.0)
     """
     margin = pad * max(high - low, unit)
-    return (float(np.floor((low - margin) / unit) * unit), float(np.ceil((high + margin) / unit) * unit))
+    limits = (float(np.floor((low - margin) / unit) * unit), float(np.ceil((high + margin) / unit) * unit))
+    if keep is not None:
+        kept = (float(keep[0]), float(keep[1]))
+        if kept[0] <= low - margin and kept[1] >= high + margin and kept[1] - kept[0] <= 1.5 * (limits[1] - limits[0]):
+            return kept
+    return limits
 
 
 def set_band(patch, start, stop):

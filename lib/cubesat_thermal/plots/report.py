@@ -74,8 +74,9 @@ class ReportLive(LiveFigure):
     """Figs 16 and 17 of a :class:`~cubesat_thermal.report.ThermalReport` side by side
     (:func:`draw_report_extremes`, :func:`draw_report_year`, drawn once from the first
     ``report``) and updated for reports of the same components, launch and days: the
-    curves, the worst days, the |β| visited, ξ, the title and the legends' labels. The
-    y axes snap to 10 K around the data and the components' range."""
+    curves, the worst days, the |β| visited, ξ, the title and the legends' labels. Both
+    panels share one temperature axis, snapped to 10 K around the data and the
+    components' range."""
 
     def __init__(self, report, size=(10.0, 3.8)):
         super().__init__(size, 1, 2)
@@ -88,10 +89,12 @@ class ReportLive(LiveFigure):
         self.title = left.title
         self._band = (celsius(max(c.low for c in report.components)), celsius(min(c.high for c in report.components)))
         self._legends = [None, None]
+        self._limits = None
         # The |β| visited moves with the orbit; the left legend is drawn over it, so it is
         # named too (a new legend replaces it there, see update).
         self.animate(self.sweep_max, self.sweep_min, self.xi, self.visited, self.year_max, self.year_min,
                      self.coldest, self.hottest, self.title, left.get_legend())
+        self.update(report)                             # the first frame's limits and legends by update's rule
 
     def update(self, report):
         """Draw ``report`` (of the same components, launch and days as the first)."""
@@ -110,11 +113,17 @@ class ReportLive(LiveFigure):
                            (self.year_min, "cold")):
             line.set_label(f"T_{'max' if name == 'hot' else 'min'} ({getattr(report, name + '_label')})")
         self.title.set_text(f"{report.name or 'satellite'}: extremes against β ({report.attitude.label})")
+        # One temperature scale on both panels (a year's extremes lie within the sweep's),
+        # snapped to 10 K around the data and the components' range, and kept while it
+        # still fits (see rounded_limits): one redraw of the static picture, not two.
+        values = np.concatenate([np.asarray(line.get_ydata(), dtype=float) for line in
+                                 (self.sweep_max, self.sweep_min, self.year_max, self.year_min)])
+        limits = rounded_limits(min(self._band[0], np.nanmin(values)), max(self._band[1], np.nanmax(values)), 10.0,
+                                pad=0.05, keep=self._limits)
+        self._limits = limits
         for i, (ax, lines) in enumerate(((left, (self.sweep_max, self.sweep_min)),
                                          (right, (self.year_max, self.year_min)))):
-            values = np.concatenate([np.asarray(line.get_ydata(), dtype=float) for line in lines])
-            ax.set_ylim(*rounded_limits(min(self._band[0], np.nanmin(values)),
-                                        max(self._band[1], np.nanmax(values)), 10.0, pad=0.05))
+            ax.set_ylim(*limits)
             place = emptiest_place(ax, lines, _LEGEND_PLACES, self._legends[i] and self._legends[i][0])
             legend = (place, tuple(line.get_label() for line in lines))
             if legend != self._legends[i]:              # a new legend: the static picture is drawn again
