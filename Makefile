@@ -104,6 +104,9 @@ MUTANT_TESTS_seasons     := seasons mission_orbit sun against_astropy
 MUTANT_TESTS_two_node    := two_node collocation against_shooting properties
 MUTMUT_VENV := _build/mutmut-venv
 MUTMUT_CHILDREN ?= 1
+# A systematic sample of the mutants, e.g. MUTANT_NAMES='*__mutmut_*5' (one in ten, in
+# every function; fnmatch patterns on mutmut's names); empty runs them all.
+MUTANT_NAMES ?=
 # "module:tests/test_a.py,tests/test_b.py" for each module, for the shell loop below.
 comma := ,
 empty :=
@@ -120,9 +123,10 @@ mutants:
 	    "pytest_add_cli_args_test_selection = [$${sel%, }]" \
 	    'pytest_add_cli_args = ["-p", "no:cacheprovider", "-x", "-q"]' > $$d/pyproject.toml; \
 	  start=$$(date +%s); \
-	  (cd $$d && env -u PYTHONPATH $(CURDIR)/$(MUTMUT_VENV)/bin/mutmut run --max-children $(MUTMUT_CHILDREN) >run.log 2>&1 || true; \
+	  (cd $$d && env -u PYTHONPATH $(CURDIR)/$(MUTMUT_VENV)/bin/mutmut run --max-children $(MUTMUT_CHILDREN) $(if $(MUTANT_NAMES),'$(MUTANT_NAMES)') >run.log 2>&1 || true; \
 	   $(CURDIR)/$(MUTMUT_VENV)/bin/mutmut results --all true >results.txt 2>&1 || true); \
-	  killed=$$(grep -c ': killed' $$d/results.txt || true); total=$$(grep -c ': ' $$d/results.txt || true); \
+	  killed=$$(grep -c ': killed' $$d/results.txt || true); \
+	  total=$$(grep ': ' $$d/results.txt | grep -vc ': not checked' || true); \
 	  echo "$$m: $$killed killed of $$total mutants in $$(( $$(date +%s) - start )) s (survivors: $$d/results.txt)"; \
 	  test "$$killed" -gt 0 || { echo "$$m: nothing killed, so the tests did not run the mutants: see $$d/run.log"; exit 1; }; \
 	done

@@ -84,6 +84,9 @@ def test_blitted_frames_match_whole_redraws(name):
         before = live._background
         explorer.step(**{control: value})
         reused += live._background is before
+        if explorer.state is None:                      # a refused value: the message, no figure
+            assert explorer.error and explorer.png is None
+            continue
         blitted, whole = _pixels(explorer.png), _pixels(_whole(live))
         assert blitted.shape == whole.shape
         differ = _differ(blitted, whole)

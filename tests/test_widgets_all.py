@@ -163,6 +163,7 @@ def _shows_a_figure_or_the_message(explorer):
         assert explorer.error == str(refused.value) and explorer.error
         assert explorer.message.value == ('<span style="color:#b00020"><b>Not a valid choice:</b> '
                                           f"{html.escape(explorer.error)}</span>")
+        assert explorer.output.outputs == () and explorer.png is None     # no stale figure under it
     else:
         assert "Not a valid choice" not in explorer.message.value
         assert explorer.message.value == explorer.readout(explorer.state)

@@ -144,3 +144,16 @@ def test_draws():
     assert fig.axes[1].get_ylabel() == "difference (K)"
     explorer.controls["heat_capacity"].value = 300.0                 # a redraw runs
     matplotlib.pyplot.close("all")
+
+
+def test_a_steady_orbit_gets_a_readable_axis():
+    # At β = 90° the temperature is constant: a 1 K window without an offset, and a
+    # mean difference of zero written without a sign.
+    e = LinearisationExplorer()
+    e.controls["beta"].value = 90.0
+    top, bottom = e.live.axes
+    low, high = top.get_ylim()
+    assert high - low >= 1.0 and low < e.state["comparison"].t0 < high
+    e.live.png()
+    assert top.yaxis.get_offset_text().get_text() == ""
+    assert e.live.panels.mean_text.get_text() == "orbit mean 0.000 K"

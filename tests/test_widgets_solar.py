@@ -159,3 +159,22 @@ def test_figures_draw_with_labelled_axes():
     assert arc == pytest.approx((180 - xi, 180 + xi), abs=0.01)
     with pytest.raises(ValueError, match="panels"):
         plots.solar_faces_figure(loads, R, 0.0, panels=("nope",))
+
+
+def test_the_eclipse_swatch_comes_back_with_the_eclipse():
+    # Past ξ the band and its legend entry go; back below ξ the entry's swatch must show.
+    explorer = SolarExplorer()
+    explorer.controls["beta"].value = 70.0
+    assert not explorer.live.band.get_visible()
+    explorer.controls["beta"].value = 0.0
+    legend = explorer.live.ax.get_legend()
+    entry = legend.get_texts()[0].get_text(), legend.legend_handles[0]
+    assert entry[0] == "eclipse" and entry[1].get_visible()
+
+
+def test_the_no_sun_note_keeps_to_three_faces_a_line():
+    explorer = SolarExplorer()
+    explorer.controls["beta"].value = 90.0
+    note = explorer.live.note.get_label()
+    assert note.startswith("no direct sun:\n") and all(line.count(",") <= 3 for line in note.splitlines())
+    assert note.count(",") == 4                       # five faces dark at β = 90°: the left one lit

@@ -103,6 +103,8 @@ class LinearVsNonlinearPanels:
         self.nonlinear, = top.plot([], [], color=NONLINEAR_COLOR, lw=1.8, label=r"nonlinear, Eq 1")
         self.linear, = top.plot([], [], color=LINEAR_COLOR, lw=1.6, ls="--", label=r"linear, Eq 31 ($T_0 + T^*$)")
         top.set_ylabel(r"$T$ (K)")
+        for ax in (top, bottom):
+            ax.ticklabel_format(axis="y", useOffset=False)
         box = dict(fc="white", ec="none", alpha=0.8, pad=1.5)
         self.t0_text = top.text(0.01, 0.97, r"$T_0$ = 000.00 K (Eq 28)", transform=top.transAxes, ha="left",
                                 va="top", fontsize=9, bbox=box)
@@ -143,6 +145,8 @@ class LinearVsNonlinearPanels:
         self.nonlinear.set_data(nu, c.nonlinear)
         self.linear.set_data(nu, c.linear)
         low, high = min(c.nonlinear.min(), c.linear.min()), max(c.nonlinear.max(), c.linear.max())
+        if high - low < 1.0:                            # a steady orbit (β = ±90°): a 1 K window
+            low, high = 0.5 * (low + high) - 0.5, 0.5 * (low + high) + 0.5
         pad = 0.08 * (high - low)
         def limits(ax, low, high):
             return _snapped(low, high, ax.get_ylim() if self.updated else None) if self.snap else (low, high)
@@ -150,6 +154,7 @@ class LinearVsNonlinearPanels:
         top.set_ylim(*limits(top, low - pad, high + 2.6 * pad))
         self.difference.set_data(nu, c.difference)
         mean = float(np.trapezoid(c.difference, c.time) / c.periodic.period)
+        mean = 0.0 if abs(mean) < 5e-4 else mean        # no "−0.000 K"
         self.mean.set_ydata([mean] * 2)
         self.mean_text.set_text(f"orbit mean {mean:.3f} K")
         span = max(abs(c.difference).max(), 0.05)

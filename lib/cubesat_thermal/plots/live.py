@@ -139,6 +139,8 @@ class LiveFigure:
             self._background = None
         if not self._animated:
             canvas.draw()
+            if self._overflows():
+                self._lay_out_again()
         else:
             moving = self._moving()
             for artist in moving:
@@ -147,6 +149,8 @@ class LiveFigure:
                 key = self._static_key()
                 if self._background is None or key != self._background_key:
                     canvas.draw()                              # everything but the animated artists
+                    if self._overflows():                      # wider tick labels, a longer legend
+                        self._lay_out_again()
                     self._background = canvas.copy_from_bbox(self.figure.bbox)
                     # as drawn: a rescaled axis gets its new tick labels only in the draw
                     self._background_key = self._static_key()
@@ -163,6 +167,27 @@ class LiveFigure:
         buffer = io.BytesIO()
         image.convert("RGB").save(buffer, "png", compress_level=3)
         return buffer.getvalue()
+
+    def _overflows(self):
+        """Whether anything of an axes (tick labels, axis labels, title, legend) reaches
+        past the figure's edge as last drawn: the frozen layout no longer fits."""
+        renderer = self.figure.canvas.get_renderer()
+        box = self.figure.bbox
+        for ax in self.figure.axes:
+            tight = ax.get_tightbbox(renderer)
+            if tight is not None and (tight.x0 < box.x0 - 0.5 or tight.x1 > box.x1 + 0.5
+                                      or tight.y0 < box.y0 - 0.5 or tight.y1 > box.y1 + 0.5):
+                return True
+        return False
+
+    def _lay_out_again(self):
+        """One constrained-layout pass for the figure as it is now, then the layout frozen
+        again and the figure drawn (the kept picture, if any, is taken after this)."""
+        canvas = self.figure.canvas
+        self.figure.set_layout_engine("constrained")
+        canvas.draw()
+        self.figure.set_layout_engine("none")
+        canvas.draw()
 
     @property
     def size_pixels(self):

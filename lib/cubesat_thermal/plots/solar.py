@@ -169,7 +169,8 @@ class SolarLive(LiveFigure):
         """The legend of :func:`draw_solar_faces` for the faces ``lit`` (indices) and an eclipse or none."""
         if (lit, eclipse) != self.signature:
             dark = [f"{i + 1} {FACE_NAMES[i]}" for i in range(len(FACE_NAMES)) if i not in lit]
-            self.note.set_label("no direct sun:\n" + ", ".join(dark))
+            rows = [", ".join(dark[i:i + 3]) for i in range(0, len(dark), 3)]   # three to a line
+            self.note.set_label("no direct sun:\n" + ",\n".join(rows))
             handles = ([self.band] if eclipse else []) + [self.fills[i] for i in lit] + [self.total, self.dashed]
             self.ax.legend(handles=handles + ([self.note] if dark else []), loc="upper left",
                            bbox_to_anchor=(1.01, 1.0))
@@ -181,6 +182,8 @@ class SolarLive(LiveFigure):
         solar = np.asarray(loads.solar)
         lit = tuple(i for i, _ in enumerate(FACE_NAMES) if solar[:, i].max() > 1e-9)
         arc = eclipse_arc(radius, beta)
+        # the band first: the legend copies its swatch, visibility included, when made
+        set_band(self.band, *((None, None) if arc is None else np.degrees(arc)))
         self._legend(lit, arc is not None)
         nu = _nu_deg(loads)
         base = np.zeros(len(nu))
@@ -190,7 +193,6 @@ class SolarLive(LiveFigure):
             fill.set_verts([np.column_stack([np.concatenate([nu, nu[::-1]]), np.concatenate([top, base[::-1]])])])
             base = top
         self.total.set_data(nu, base)
-        set_band(self.band, *((None, None) if arc is None else np.degrees(arc)))
         if arc is not None:
             start, stop = np.degrees(arc)
             self.arc_text.set_position((0.5 * (start + stop), 0.97))

@@ -38,7 +38,7 @@ class Explorer:
     ``draw(state)`` (updates ``self.live`` for a new state).
 
     ``self.live`` is that one figure (None before the first valid state or with
-    ``draw=False``); ``self.png`` the last frame shown (PNG bytes)."""
+    ``draw=False``); ``self.png`` the last frame shown (PNG bytes; None while a refused choice is shown)."""
 
     title = ""
 
@@ -100,6 +100,8 @@ class Explorer:
             self.state = None
             self.message.value = (f'<span style="color:#b00020"><b>Not a valid choice:</b> '
                                   f"{html.escape(self.error)}</span>")
+            self.output.outputs = ()                    # no figure of an earlier choice under the message
+            self.png = None
             return
         self.error = None
         self.state = state
