@@ -310,19 +310,31 @@ def real_sun_extremes_figure(constant, real, emissivities, launch=None, band=Non
 class RayTracingLive(LiveFigure):
     """The ray-tracing explorer's figure, built once and updated: the run converging on
     log-log axes (:func:`draw_mc_convergence`, drawn once from the first run; a note
-    instead when the face sees no Earth) on ``axes[0]``, and the running estimate with
-    its ±2σ band against the quadrature on ``axes[1]``. ``counts``, ``running`` and
-    ``exact`` as for :meth:`update`."""
+    instead, on bare axes, when the quadrature is 0: the face sees no Earth, or only
+    its night side) on ``axes[0]``, and the running estimate with its ±2σ band against
+    the quadrature on ``axes[1]``. ``counts``, ``running`` and ``exact`` as for
+    :meth:`update`."""
 
-    NOTE = "this face sees no Earth:\nevery ray misses, the estimate is exactly 0"
+    #: The note when no ray hits the Earth.
+    NOTE_MISSES = "this face sees no Earth:\nevery ray misses the Earth, the estimate is exactly 0"
+    #: The note when rays hit the Earth, all on ground the Sun does not light.
+    NOTE_UNLIT = ("the ground this face sees is unlit:\nthe rays that hit the Earth land on its night side\n"
+                  "and score 0, the estimate is exactly 0")
+    #: The note when the number of hits is not given.
+    NOTE_ZERO = "the quadrature is 0:\nno ray scores, the estimate is exactly 0"
 
     def __init__(self, counts, running, exact):
         super().__init__((9.5, 3.6), ncols=2)
         left, right = self.axes
         draw_mc_convergence(left, counts, running, exact, "error against N")
         self.error, self.sigma, self.slope = left.lines[:3]
+        # Limits set (update sets them again), not autoscaled: a first run that scores
+        # nothing leaves no positive data to scale a log axis by.
+        left.set_autoscale_on(False)
+        left.set_xlim(*_log_limits(counts[0], counts[-1], 0.15))
+        left.set_ylim(1e-4, 1.0)
         self._labels = (left.get_xlabel(), left.get_ylabel(), left.title.get_text())
-        self.note = left.text(0.5, 0.5, self.NOTE, ha="center", va="center", transform=left.transAxes,
+        self.note = left.text(0.5, 0.5, self.NOTE_ZERO, ha="center", va="center", transform=left.transAxes,
                               visible=False)
         self.estimate, = right.semilogx([], [], color=PALETTE["blue"], lw=1.4, label="running estimate")
         self.band = right.fill_between([1.0, 2.0], [0.0, 0.0], [0.0, 0.0], color=PALETTE["blue"], alpha=0.2, lw=0,
@@ -336,11 +348,14 @@ class RayTracingLive(LiveFigure):
         self.animate(self.error, self.sigma, self.slope, self.band, self.estimate, self.exact)
 
     def _show_convergence(self, shown):
-        """The left panel's two faces: the convergence on log-log axes, or the note."""
+        """The left panel's two faces: the convergence on log-log axes, or the note on
+        bare axes (no ticks, tick labels or grid: its 0 … 1 scale means nothing)."""
         left = self.axes[0]
         for artist in (self.error, self.sigma, self.slope, left.get_legend()):
             artist.set_visible(shown)
         self.note.set_visible(not shown)
+        left.xaxis.set_visible(shown)
+        left.yaxis.set_visible(shown)
         scale = "log" if shown else "linear"
         left.set_xscale(scale)
         left.set_yscale(scale)
@@ -353,16 +368,24 @@ class RayTracingLive(LiveFigure):
             left.set_ylim(0.0, 1.0)
         self._converging = shown
 
-    def update(self, counts, running, exact):
+    def update(self, counts, running, exact, hits=None):
         """``running`` a MonteCarloEstimate over ``counts`` (rays), against the
-        quadrature ``exact``."""
+        quadrature ``exact``; ``hits`` the number of rays that hit the Earth, lit or not
+        (it words the note shown when ``exact`` is 0; None: a note that says only that
+        no ray scores)."""
         left, right = self.axes
         counts = np.asarray(counts, dtype=float)
         estimate = np.asarray(running.estimate, dtype=float)
         sigma = np.asarray(running.standard_error, dtype=float)
         converging = bool(exact > 0 and counts[-1] > 1)
+        if self._converging is None and not converging:
+            # A first frame on the note: lay the figure out as built, with the
+            # convergence's labels, so a later switch to them finds room (see LiveFigure).
+            self.png()
         if converging != self._converging:
             self._show_convergence(converging)
+        if not converging:
+            self.note.set_text(self.NOTE_ZERO if hits is None else self.NOTE_UNLIT if hits > 0 else self.NOTE_MISSES)
         x_limits = _log_limits(counts[0], counts[-1], 0.15)
         if converging:
             error = np.abs(estimate - exact)
@@ -477,7 +500,9 @@ class RealSunLive(LiveFigure):
     """The real-Sun explorer's figure, built once and updated: Fig 17 for one ε_u over
     ``days`` with the constant I_s (grey, dashed) and, when given, under the real Sun
     (coloured), over Table 1's acceptable ``band`` (K, by default). The y axis snaps to
-    5 K; the legend names the real-Sun branches only while they are shown."""
+    5 K; the legend names the real-Sun branches only while they are shown, and goes
+    to the first of its places that no curve crosses
+    (:func:`~cubesat_thermal.plots.live.emptiest_place`)."""
 
     def __init__(self, days, band=None):
         super().__init__((8.0, 3.8))
@@ -492,7 +517,7 @@ class RealSunLive(LiveFigure):
         ax.set_xlabel("time since deployment $t$ (days)")
         ax.set_ylabel("temperature (°C)")
         self.title = ax.set_title(r"the paper's Fig 17, $\varepsilon_u$ = 0.00", fontsize=10)
-        self._real_shown = None
+        self._legend = None
         self.animate(self.constant_max, self.constant_min, self.real_max, self.real_min, self.title)
 
     def update(self, constant, real, eps_u):
@@ -508,11 +533,30 @@ class RealSunLive(LiveFigure):
             self.real_min.set_data(real.days, values[3])
         for line in (self.real_max, self.real_min):
             line.set_visible(shown)
-        if shown != self._real_shown:
-            handles = [self.constant_max] + ([self.real_max, self.real_min] if shown else [])
-            self.ax.legend(handles=handles, fontsize=8, loc="center right")
-            self._real_shown = shown
         low = min(self._band[0], *(np.min(v) for v in values))
         high = max(self._band[1], *(np.max(v) for v in values))
         self.ax.set_ylim(*rounded_limits(low, high, 5.0, pad=0.05))
         self.title.set_text(rf"the paper's Fig 17, $\varepsilon_u$ = {eps_u:.2f}")
+        # The legend where no curve is, at the new limits. No hysteresis (current=None):
+        # a tenth of the points of these curves is five weeks of all of them, enough to
+        # keep the legend over the warmest days; the order of the places keeps it still.
+        curves = [self.constant_max, self.constant_min] + ([self.real_max, self.real_min] if shown else [])
+        place = emptiest_place(self.ax, curves, _REAL_SUN_LEGEND_PLACES)
+        if (place, shown) != self._legend:              # a new legend: the static picture is drawn again
+            previous = self.ax.get_legend()
+            handles = [self.constant_max] + ([self.real_max, self.real_min] if shown else [])
+            self.ax.legend(handles=handles, fontsize=8, loc=place)
+            if previous is not None and previous in self._animated:
+                self._animated.remove(previous)
+                self.animate(self.ax.get_legend())
+            self._legend = (place, shown)
+
+
+#: Where the real-Sun panel's legend may go, in order of preference (see
+#: :func:`~cubesat_thermal.plots.live.emptiest_place`): boxes a little larger than the
+#: legend of three entries, so that a place holding no point is clear of every curve.
+_REAL_SUN_LEGEND_PLACES = (("upper right", (0.7, 1.0, 0.78, 1.0)), ("center right", (0.7, 1.0, 0.39, 0.61)),
+                           ("upper left", (0.0, 0.3, 0.78, 1.0)), ("center left", (0.0, 0.3, 0.39, 0.61)),
+                           ("upper center", (0.35, 0.65, 0.78, 1.0)), ("center", (0.35, 0.65, 0.39, 0.61)),
+                           ("lower right", (0.7, 1.0, 0.0, 0.22)), ("lower left", (0.0, 0.3, 0.0, 0.22)),
+                           ("lower center", (0.35, 0.65, 0.0, 0.22)))

@@ -62,7 +62,8 @@ class RayTracingExplorer(Explorer):
     (error, standard error, 1/√N), and the running estimate with its ±2σ band.
 
     ``state`` (SI): ``n_rays``, ``face``, ``quantity``, ``true_anomaly`` rad,
-    ``estimate``, ``standard_error``, ``exact``, ``hits`` (rays that hit the Earth),
+    ``estimate``, ``standard_error``, ``exact``, ``hits`` (rays that hit the Earth, lit
+    or not), ``lit_hits`` (rays that score: in albedo, those landing on sunlit ground),
     ``counts`` and ``running_estimate``, ``running_error`` over the run. A negative
     seed shows the library's message.
     """
@@ -96,12 +97,18 @@ class RayTracingExplorer(Explorer):
             sun = None
             exact = float(earth_ir_view_factor(self.tilts[face], self.radius))
         scores = ray_scores(normal, self.radius, n, seed=seed, sun=sun)
+        if sun is None:
+            hits = int(np.count_nonzero(scores))                # infrared: a ray scores 1 exactly when it hits
+        else:
+            # Albedo: a ray that lands on unlit ground scores 0, as a miss does. The same
+            # seed draws the same rays; traced without a Sun they score 1 for every hit.
+            hits = int(np.count_nonzero(ray_scores(normal, self.radius, n, seed=seed)))
         counts = np.unique(np.append(log_counts(n, per_decade=10, n_min=10), n)) if n >= 10 else np.arange(1, n + 1)
         run = running_estimate(scores, counts)
         return {
             "n_rays": n, "face": face, "quantity": quantity, "true_anomaly": nu, "exact": exact,
             "estimate": float(run.estimate[-1]), "standard_error": float(run.standard_error[-1]),
-            "hits": int(np.count_nonzero(scores)), "counts": counts, "running_estimate": run.estimate,
+            "hits": hits, "lit_hits": int(np.count_nonzero(scores)), "counts": counts, "running_estimate": run.estimate,
             "running_error": run.standard_error,
         }
 
@@ -109,7 +116,10 @@ class RayTracingExplorer(Explorer):
         name = "F̃<sub>iE</sub>" if state["quantity"] == "albedo" else "F<sub>iE</sub>"
         error = state["standard_error"]
         z = (state["estimate"] - state["exact"]) / error if error > 0 else 0.0
-        return (f"{html.escape(state['face'])} face, N = {state['n_rays']:,} rays, {state['hits']:,} hit the Earth: "
+        hits = f"{state['hits']:,} hit the Earth"
+        if state["quantity"] == "albedo":
+            hits += f" ({state['lit_hits']:,} on sunlit ground)"
+        return (f"{html.escape(state['face'])} face, N = {state['n_rays']:,} rays, {hits}: "
                 f"{name} = <b>{state['estimate']:.5f} ± {error:.5f}</b> (Monte Carlo) against "
                 f"<b>{state['exact']:.5f}</b> (quadrature): off by {z:+.2f} standard errors.")
 
@@ -121,7 +131,7 @@ class RayTracingExplorer(Explorer):
         return RayTracingLive(state["counts"], self._run(state), state["exact"])
 
     def draw(self, state):
-        self.live.update(state["counts"], self._run(state), state["exact"])
+        self.live.update(state["counts"], self._run(state), state["exact"], state["hits"])
 
 
 
@@ -140,7 +150,10 @@ class InsulationExplorer(Explorer):
 
     The heat loads (one orbit, and the β grid of the year) do not depend on the
     insulation: they are computed once (the year once per power option, on first use),
-    and each change of the couplings costs the collocation alone. ``state`` (SI):
+    and each change of the couplings costs the collocation alone. The single node, over
+    the orbit and over the year, has the two nodes' total heat capacity C_s + C_c
+    (``single_heat_capacity`` J/K; a new C_c sweeps its year again, a fraction of a
+    second). ``state`` (SI):
     ``orbit`` (a TwoNodeTemperature), ``year`` (TwoNodeYearlyExtremes),
     ``internal_power`` (the option), ``power`` W (the orbit-mean dissipation at
     ``beta``), ``component_swing`` K, ``component_t_min_year`` and
@@ -177,14 +190,20 @@ class InsulationExplorer(Explorer):
         }
         super().__init__(controls, draw=draw)
 
-    def _mission(self, internal_power):
-        """The two-node and single-node years for one power option, prepared once."""
+    def _mission(self, internal_power, heat_capacity):
+        """The two-node year for one power option, prepared once, and the single node's
+        year of ``heat_capacity`` J/K (C_s + C_c, the single node of the orbit panels),
+        kept per pair."""
         if internal_power not in self._years:
             self._years[internal_power] = two_node_year(self.spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS,
                                                         internal_power=internal_power)
-            self._single_years[internal_power] = yearly_extremes(self.spacecraft, PAPER_ORBIT, PAPER_LAUNCH,
-                                                                 MISSION_DAYS, internal_power=internal_power)
-        return self._years[internal_power], self._single_years[internal_power]
+        key = (internal_power, float(heat_capacity))
+        if key not in self._single_years:
+            if len(self._single_years) >= 256:
+                self._single_years.clear()
+            self._single_years[key] = yearly_extremes(self.spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS,
+                                                      heat_capacity=heat_capacity, internal_power=internal_power)
+        return self._years[internal_power], self._single_years[key]
 
     def _single(self, heat_capacity, power):
         """The single node of ``heat_capacity`` J/K dissipating ``power`` W over the orbit,
@@ -197,27 +216,35 @@ class InsulationExplorer(Explorer):
                                                       internal_power=power)
         return self._singles[key]
 
+    def _current(self):
+        """The current power option and single-node heat capacity C_s + C_c, J/K."""
+        return (self.controls["internal_power"].value,
+                self.shell_heat_capacity + float(self.controls["component_heat_capacity"].value))
+
     @property
     def year(self):
         """The :class:`~cubesat_thermal.two_node.TwoNodeYear` of the current power option."""
-        return self._mission(self.controls["internal_power"].value)[0]
+        return self._mission(*self._current())[0]
 
     @property
     def single_year(self):
-        """The single node's yearly extremes for the current power option."""
-        return self._mission(self.controls["internal_power"].value)[1]
+        """The single node's yearly extremes for the current power option, of the total
+        heat capacity C_s + C_c."""
+        return self._mission(*self._current())[1]
 
     def compute(self, conductance, radiative_coupling, component_heat_capacity, internal_power=0.0):
         args = (self.shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
         power = self.orbit_power[internal_power]
-        two_node_year_, single_year = self._mission(internal_power)
         orbit = two_node_periodic(self.spacecraft, k.ORBIT_RADIUS, self.beta, *args, heat_load=self.load,
                                   internal_power=power)
+        # One single node everywhere, of the two nodes' total heat capacity.
+        single_heat_capacity = self.shell_heat_capacity + float(component_heat_capacity)
+        two_node_year_, single_year = self._mission(internal_power, single_heat_capacity)
         year = two_node_year_.extremes(*args)
-        single = self._single(self.shell_heat_capacity + component_heat_capacity, power)
+        single = self._single(single_heat_capacity, power)
         return {
             "internal_power": internal_power, "power": float(power), "single_year": single_year,
-            "orbit": orbit, "year": year, "single": single,
+            "single_heat_capacity": single_heat_capacity, "orbit": orbit, "year": year, "single": single,
             "component_swing": orbit.component_swing, "shell_swing": orbit.shell_swing,
             "component_t_min_year": float(year.component_t_min.min()),
             "component_t_max_year": float(year.component_t_max.max()),
