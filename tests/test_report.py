@@ -98,3 +98,23 @@ def test_own_cubesat_explorer_shows_the_report_and_refuses_bad_values():
     assert explorer.state["report"].attitude.kind == "tumbling"
     explorer.step(altitude_km=300.0, orbit="inclined", inclination_deg=0.0)
     assert explorer.error is None
+
+
+def test_own_cubesat_explorer_scales_the_heat_capacity_with_the_box():
+    # A 6U at 6000 J/K against the same report computed directly: the explorer's C is
+    # 1000 J/K per unit, so a bigger box swings less than a 1U would at its C.
+    from cubesat_thermal.orbit import mission_orbit
+    from cubesat_thermal.spacecraft import FACE_NAMES, cubesat
+    from cubesat_thermal.widgets.own_cubesat import HEAT_CAPACITY_PER_U, LAUNCH, SIZES, OwnCubeSatExplorer
+
+    explorer = OwnCubeSatExplorer(draw=False)
+    explorer.step(size="6U")
+    r = explorer.state["report"]
+    assert HEAT_CAPACITY_PER_U == 1000.0 and np.prod(SIZES["6U"]) == 6
+    cells = {name: 0.6 for name in FACE_NAMES if name != "bottom"}
+    sat = cubesat(SIZES["6U"], absorptivity=0.5, emissivity=0.3, cells=cells)
+    path = mission_orbit(420e3, np.radians(51.6), raan=0.0, launch=LAUNCH)
+    same = thermal_report(sat, path, LAUNCH, days=365.0, step_days=5.0, components={"battery": (0, 45)},
+                             beta_step=np.radians(3.0), name="6U", heat_capacity=6000.0)
+    np.testing.assert_allclose(r.t_min, same.t_min, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(r.t_max, same.t_max, rtol=0, atol=1e-9)

@@ -15,18 +15,22 @@ from ..spacecraft import FACE_NAMES, cubesat
 from ..units import celsius
 from .base import Explorer, slider
 
-__all__ = ["OwnCubeSatExplorer"]
+__all__ = ["HEAT_CAPACITY_PER_U", "OwnCubeSatExplorer"]
 
 SIZES = {"1U": (1, 1, 1), "2U": (1, 1, 2), "3U": (1, 1, 3), "6U": (1, 2, 3), "12U": (2, 2, 3)}
 LAUNCH = _dt.datetime(2026, 3, 1)
+#: Heat capacity per unit of the box, J/K: the ISS 1U's file (about 1.1 kg of aluminium
+#: and FR4 in one unit), so that a larger box is heavier in proportion.
+HEAT_CAPACITY_PER_U = 1000.0
 
 
 class OwnCubeSatExplorer(Explorer):
     """Box size, bare finish (cells on every face but nadir, 60 % covered), orbit
     (altitude; Sun-synchronous at an LTAN, or an inclination with the node at 0° at
     launch, 1 March 2026), attitude → the year's extremes against 0 °C to 45 °C (a
-    battery), in the design envelope with the harvested power dissipated inside. A
-    coarse year (every 5 days, β every 3°) keeps a change near a second."""
+    battery), in the design envelope with the harvested power dissipated inside. The
+    heat capacity is :data:`HEAT_CAPACITY_PER_U` times the number of units. A coarse
+    year (every 5 days, β every 3°) keeps a change fast."""
 
     title = "Your own CubeSat: a year in orbit"
 
@@ -53,7 +57,8 @@ class OwnCubeSatExplorer(Explorer):
         else:
             path = mission_orbit(altitude_km * 1e3, np.radians(inclination_deg), raan=0.0, launch=LAUNCH)
         report = thermal_report(sat, path, LAUNCH, days=365.0, step_days=5.0, components={"battery": (0, 45)},
-                                attitude=attitude, beta_step=np.radians(3.0), name=size)
+                                attitude=attitude, beta_step=np.radians(3.0), name=size,
+                                heat_capacity=HEAT_CAPACITY_PER_U * int(np.prod(SIZES[size])))
         return {"report": report}
 
     def readout(self, state):
