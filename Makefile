@@ -91,17 +91,17 @@ bench: $(STAMP)
 ## stopping at the first failure. The widget, fuzz and stored-notebook suites stay out:
 ## they are slow and test the physics only through the modules' own tests' numbers.
 MUTANT_MODULES ?= viewfactors fluxes orbit_load collocation thermal fourier linear orbit sun seasons two_node
-MUTANT_TESTS_viewfactors := viewfactors against_quadrature earth_cap fluxes against_paper properties
-MUTANT_TESTS_fluxes      := fluxes orbit_load against_paper against_quadrature thermal properties
-MUTANT_TESTS_orbit_load  := orbit_load thermal fourier against_paper collocation properties
-MUTANT_TESTS_collocation := collocation thermal two_node against_shooting
-MUTANT_TESTS_thermal     := thermal against_shooting collocation orbit_load fourier against_paper properties
+MUTANT_TESTS_viewfactors := viewfactors against_quadrature earth_cap fluxes against_paper properties attitude
+MUTANT_TESTS_fluxes      := fluxes orbit_load against_paper against_quadrature thermal properties attitude power
+MUTANT_TESTS_orbit_load  := orbit_load thermal fourier against_paper collocation properties power attitude environment
+MUTANT_TESTS_collocation := collocation thermal two_node against_shooting power
+MUTANT_TESTS_thermal     := thermal against_shooting collocation orbit_load fourier against_paper properties power attitude environment
 MUTANT_TESTS_fourier     := fourier linear properties
 MUTANT_TESTS_linear      := linear fourier
 MUTANT_TESTS_orbit       := orbit mission_orbit sun fluxes against_paper seasons orbit_load properties
 MUTANT_TESTS_sun         := sun against_astropy seasons mission_orbit environment
-MUTANT_TESTS_seasons     := seasons mission_orbit sun against_astropy
-MUTANT_TESTS_two_node    := two_node collocation against_shooting properties
+MUTANT_TESTS_seasons     := seasons mission_orbit sun against_astropy power environment
+MUTANT_TESTS_two_node    := two_node collocation against_shooting properties power attitude
 MUTMUT_VENV := _build/mutmut-venv
 MUTMUT_CHILDREN ?= 1
 # A systematic sample of the mutants, e.g. MUTANT_NAMES='*__mutmut_*5' (one in ten, in

@@ -73,6 +73,11 @@ FACES = {
     "left": [0.0, 1.0, 0.0],
     "front": [1.0, 0.0, 0.0],
     "tilted 50°": [np.sin(np.radians(50)), 0.0, -np.cos(np.radians(50))],
+    # faces whose own horizon cuts the visible cap (|90° − tilt| < η), up and down
+    "tilted 70°": [np.sin(np.radians(70)), 0.0, -np.cos(np.radians(70))],
+    "tilted 110°": [np.sin(np.radians(110)), 0.0, -np.cos(np.radians(110))],
+    "tilted 130°": [np.sin(np.radians(130)), 0.0, -np.cos(np.radians(130))],
+    "skew": list(np.array([0.5, 0.4, -0.6]) / np.linalg.norm([0.5, 0.4, -0.6])),
 }
 
 
@@ -84,13 +89,14 @@ FACES = {
 def test_albedo_view_factor_matches_quadrature(face, beta_deg, nu_deg):
     sun = _sun(beta_deg, nu_deg)
     ours = float(ct.albedo_view_factor(FACES[face], sun, 7110e3))
-    assert ours == pytest.approx(reference(FACES[face], sun, 7110e3), abs=2e-5)
+    # the library's quadrature is good to about 1.2e-7 here (the reference to ~1e-9)
+    assert ours == pytest.approx(reference(FACES[face], sun, 7110e3), abs=5e-7)
 
 
 def test_albedo_view_factor_at_other_radii():
     for radius in (6578e3, 9000e3):
         for nu in (0, 80, 100):
             sun = _sun(20, nu)
-            for face in ("bottom", "front"):
+            for face in ("bottom", "front", "tilted 70°", "tilted 130°"):
                 ours = float(ct.albedo_view_factor(FACES[face], sun, radius))
-                assert ours == pytest.approx(reference(FACES[face], sun, radius), abs=2e-5)
+                assert ours == pytest.approx(reference(FACES[face], sun, radius), abs=5e-7)

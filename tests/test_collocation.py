@@ -234,3 +234,20 @@ def test_hermite_simpson_meets_its_collocation_equations():
     residual = te - t - h * (fs + 4 * fm + fe) / 6
     assert np.abs(residual).max() < 1e-9
     assert np.ptp(t) > 5.0
+
+
+def test_periodic_next_along_any_axis_is_a_roll():
+    x = np.arange(24.0).reshape(2, 3, 4)
+    for axis in (0, 1, 2, -1, -2):
+        np.testing.assert_array_equal(co.periodic_next(x, axis), np.roll(x, -1, axis))
+
+
+def test_the_step_and_period_limits_say_what_they_allow():
+    with pytest.raises(ValueError) as error:
+        co.check_steps(4)
+    assert str(error.value) == f"steps must lie in [8, {co.MAX_STEPS}] steps per orbit, got 4"
+    with pytest.raises(ValueError) as error:
+        ct.periodic_temperature(ct.libertad2(), 1e11, 0.0)
+    message = str(error.value)
+    assert message.startswith("radius 1e+11 m and heat_capacity 921.6 J/K give an orbit period P = 9.952e+09 s")
+    assert message.endswith("(an orbit this long is no longer under the Earth's albedo and infrared)")

@@ -231,3 +231,16 @@ def test_bad_input_messages_in_full(call, message):
     with pytest.raises(ValueError) as error:
         call()
     assert str(error.value) == message
+
+
+def test_linear_response_defaults_to_361_times_over_one_period():
+    load = orbit_heat_load(ct.libertad2(), ct.ORBIT_RADIUS, 0.0)
+    coefficients = fourier_coefficients(load, 5)
+    omega = ct.CircularOrbit(ct.ORBIT_RADIUS).mean_motion
+    r = linear_response(coefficients, t0=270.0, time_constant=3900.0, mean_motion=omega)
+    np.testing.assert_allclose(r.time, np.linspace(0.0, 2 * np.pi / omega, 361), rtol=1e-15, atol=0)
+
+
+def test_jensen_gap_refuses_a_repeated_time():
+    with pytest.raises(ValueError, match="time"):
+        jensen_gap(np.array([0.0, 1.0, 1.0, 2.0]), np.array([270.0, 271.0, 271.0, 272.0]), 270.0)

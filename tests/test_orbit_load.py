@@ -289,3 +289,77 @@ def test_harvested_power_is_the_sunlight_on_the_cells_times_their_fraction():
     np.testing.assert_allclose(harvested(nu), expected, rtol=0, atol=2e-3)
     assert harvested.earth_ir == 0.0
     assert harvested.effective_area == sc.a_eff
+
+
+def _sign_changes(normal, beta):
+    """Where n̂·ŝ(ν) changes sign over the orbit (a face's terminator), rad, found on a
+    fine grid and refined by bisection: an independent list of the load's kinks."""
+    from scipy.optimize import brentq
+
+    def dot(nu):
+        return float(ct.sun_direction_local(beta, [nu])[0] @ normal)
+
+    grid = np.linspace(0.0, 2 * np.pi, 3601)
+    values = np.array([dot(nu) for nu in grid])
+    return [brentq(dot, a, b, xtol=1e-14) for a, b, va, vb in zip(grid[:-1], grid[1:], values[:-1], values[1:])
+            if va * vb < 0]
+
+
+@pytest.mark.parametrize("beta", [0.0, 0.4, -0.9, 1.3])
+def test_breakpoints_are_the_terminators_and_the_eclipse_of_a_tilted_box(beta):
+    # A box turned about its velocity axis and about the orbit normal: each pair of
+    # opposite faces shares its two terminators, and no two pairs share one.
+    from cubesat_thermal.fluxes import face_normals_local
+    from cubesat_thermal.orbit_load import _breakpoints
+
+    turn_a, turn_b = np.radians(20.0), np.radians(35.0)
+    sc = libertad2()
+    normals = face_normals_local(sc)
+    rot_x = np.array([[1, 0, 0], [0, np.cos(turn_a), -np.sin(turn_a)], [0, np.sin(turn_a), np.cos(turn_a)]])
+    rot_y = np.array([[np.cos(turn_b), 0, np.sin(turn_b)], [0, 1, 0], [-np.sin(turn_b), 0, np.cos(turn_b)]])
+    turned = normals @ (rot_y @ rot_x).T
+    half = float(ct.eclipse_half_arc(R, beta))
+    # the whole box, then three faces alone (no opposite face to share a terminator with)
+    for normals in (turned, turned[[0, 2, 3]], np.array([[0.3, 0.2, 0.9]]) / np.linalg.norm([0.3, 0.2, 0.9])):
+        points = _breakpoints(normals, R, beta)
+        expected = [0.0, 2 * np.pi] + ([np.pi - half, np.pi + half] if half > 0 else [])
+        for n in normals:
+            expected += [nu for nu in _sign_changes(n, beta) if not (half > 0 and np.pi - half < nu < np.pi + half)]
+        expected = np.sort(expected)
+        expected = expected[np.concatenate([[True], np.diff(expected) > 1e-9])]     # opposite faces: one point
+        assert len(points) == len(expected) and len(points) >= 4
+        np.testing.assert_allclose(points, expected, rtol=0, atol=1e-9)
+
+
+def test_a_piece_narrower_than_a_sample_gets_its_two_ends():
+    load = ct.orbit_heat_load(ct.libertad2(), R, 0.0)
+    nu, piece = load.sampled_pieces(0.001)                # 0.001 samples a degree: far fewer than a piece's width
+    counts = np.bincount(piece)
+    np.testing.assert_array_equal(counts, 2)
+    np.testing.assert_array_equal(nu[0::2], load.breakpoints[:-1])
+
+
+def test_the_geometry_cache_keeps_exactly_its_size(monkeypatch):
+    from cubesat_thermal import orbit_load
+
+    monkeypatch.setattr(orbit_load, "GEOMETRY_CACHE_SIZE", 3)
+    craft = libertad2()
+    first = [load_geometry(craft, R, beta) for beta in (0.1, 0.2, 0.3)]
+    assert len(orbit_load._GEOMETRIES) == 3
+    assert all(load_geometry(craft, R, beta) is g for beta, g in zip((0.1, 0.2, 0.3), first))
+    load_geometry(craft, R, 0.4)                          # the least recently used one goes
+    assert len(orbit_load._GEOMETRIES) == 3
+    assert load_geometry(craft, R, 0.1) is not first[0]
+
+
+def test_mirrored_faces_of_unequal_area_keep_their_own_albedo():
+    # Front and rear mirror each other; give the rear twice the area (a Spacecraft need
+    # not be a box): the albedo filled in from the mirror must be scaled by the areas.
+    import dataclasses
+
+    faces = tuple(dataclasses.replace(f, area=2 * f.area) if f.name == "rear" else f for f in libertad2().faces)
+    sc = ct.Spacecraft(faces)
+    load = orbit_heat_load(sc, R, 0.3)
+    nu = np.radians(np.arange(1.0, 360.0, 9.0))
+    direct = ct.heat_loads(sc, R, 0.3, nu)
+    np.testing.assert_allclose(load.albedo(nu), direct.albedo.sum(axis=1), rtol=0, atol=2e-3)

@@ -247,3 +247,99 @@ def test_the_ends_of_the_allowed_ranges():
                                sorted([0.0, np.pi / 4, np.arcsin(k.EARTH_RADIUS / R), np.pi / 2]), atol=1e-15)
     for launch in (dt.datetime(1950, 1, 1), dt.datetime(2051, 1, 1)):
         assert np.isfinite(ct.beta_angle(0.0, ORBIT, launch))
+
+
+# --- the smaller pieces of the year, each against a hand computation ---------------------
+
+def test_beta_contributions_against_the_closed_form_of_each_part():
+    # sin β = cos δ sin i sin(Ω − Ω_s) + sin δ cos i (Eqs 41-45); each part drops one
+    # ingredient, and Ω(t), Ω_s(t), δ_s(t) are the orbit's and the Sun's own.
+    days = np.arange(0.0, 365.5, 7.0)
+    parts = seasons.beta_contributions(ORBIT, LAUNCH, days)
+    i = ORBIT.inclination
+    ra, dec = sun.sun_right_ascension_declination(sun.julian_date(LAUNCH) + days)
+    raan = ORBIT.raan_at(days * k.SECONDS_PER_DAY)
+    np.testing.assert_allclose(parts["raan"], raan, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(parts["declination"], dec, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(parts["sun_right_ascension"], ra, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(np.sin(parts["node_sun_angle"] - (raan - ra)), 0.0, atol=1e-12)
+    assert np.all(np.abs(np.diff(parts["node_sun_angle"])) < 1.0)            # unwrapped
+    np.testing.assert_array_equal(parts["beta"], ct.beta_angle(days, ORBIT, LAUNCH))
+    np.testing.assert_allclose(np.sin(parts["no_declination"]), np.sin(i) * np.sin(raan - ra), atol=1e-12)
+    start = raan[0] - ra[0]
+    np.testing.assert_allclose(np.sin(parts["no_node_drift"]),
+                               np.cos(dec) * np.sin(i) * np.sin(start) + np.sin(dec) * np.cos(i), atol=1e-12)
+    np.testing.assert_allclose(np.sin(parts["fixed_node"]),
+                               np.cos(dec) * np.sin(i) * np.sin(ORBIT.raan - ra) + np.sin(dec) * np.cos(i), atol=1e-12)
+    assert set(parts) == {"beta", "no_declination", "no_node_drift", "fixed_node", "node_sun_angle", "declination",
+                          "sun_right_ascension", "raan"}
+    one = seasons.beta_contributions(ORBIT, LAUNCH, 10.0)                     # a single day keeps its shape
+    assert np.shape(one["no_node_drift"]) == () and float(one["beta"]) == pytest.approx(
+        float(ct.beta_angle(10.0, ORBIT, LAUNCH)), abs=1e-15)
+
+
+def test_days_where_weights_each_sample_by_half_its_gaps():
+    days = np.array([0.0, 1.0, 3.0, 7.0])                 # weights 0.5, 1.5, 3, 2
+    assert seasons.days_where(days, [True, False, True, True]) == pytest.approx(5.5, abs=1e-15)
+    assert seasons.days_where(days, np.array([1, 0, 1, 1])) == pytest.approx(5.5, abs=1e-15)    # 0/1 as bool
+    rows = np.array([[True, True, False, False], [False, False, False, True], [True, True, True, True]])
+    np.testing.assert_allclose(seasons.days_where(days, rows), [2.0, 2.0, 7.0], rtol=0, atol=1e-15)
+    assert seasons.days_where([0.0, 2.0], [True, True]) == pytest.approx(2.0, abs=1e-15)    # two days suffice
+    assert seasons.days_where([5.0], [True]) == 0.0
+    with pytest.raises(ValueError, match="days must be increasing"):
+        seasons.days_where([2.0, 1.0], [True, True])
+
+
+def test_verdict_rows_name_each_spacecraft_and_its_optics():
+    days = np.array([0.0, 1.0, 2.0])
+    cold = np.array([[270.0, 268.0, 275.0], [280.0, 281.0, 282.0]])
+    hot = cold + 60.0
+    year = seasons.YearlyExtremes(days=days, beta=np.zeros(3), t_min=cold, t_max=hot, sweep=None)
+    rows = seasons.verdict_rows(year, band=(273.15, 333.15))
+    assert [r["eps_u"] for r in rows] == [None, None]
+    assert rows[0]["t_min"] == 268.0 and rows[0]["t_min_day"] == 1.0 and rows[0]["days_below"] == pytest.approx(1.5)
+    assert rows[1]["t_max"] == 342.0 and rows[1]["days_above"] == pytest.approx(2.0)
+    rows = seasons.verdict_rows(year, emissivities=[0.05, 0.1], band=(273.15, 333.15))
+    assert [r["eps_u"] for r in rows] == [0.05, 0.1]
+
+
+def test_increasing_days_allow_two_days():
+    summary = seasons.beta_year_summary([0.0, 30.0], ORBIT, LAUNCH)
+    assert summary is not None
+
+
+def test_yearly_extremes_sweeps_at_the_step_asked_for():
+    days = np.arange(0.0, 60.0, 10.0)
+    year = seasons.yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, days, beta_step=np.radians(5.0))
+    np.testing.assert_array_equal(year.sweep.beta, seasons.beta_grid(ORBIT.radius, np.radians(5.0)))
+    assert np.degrees(np.diff(year.sweep.beta)).max() <= 5.0 + 1e-9 and len(year.sweep.beta) < 25
+
+
+def test_a_signed_year_sweeps_a_grid_mirrored_about_zero():
+    import dataclasses
+
+    sc = ct.libertad2()
+    faces = tuple(dataclasses.replace(f, absorptivity=0.3) if f.name == "left" else f for f in sc.faces)
+    lopsided = ct.Spacecraft(faces)
+    year = seasons.yearly_extremes(lopsided, ORBIT, LAUNCH, [0.0, 100.0], beta_step=np.radians(5.0))
+    grid = seasons.beta_grid(ORBIT.radius, np.radians(5.0))
+    np.testing.assert_array_equal(year.sweep.beta, np.concatenate([-grid[:0:-1], grid]))
+
+
+def test_yearly_extremes_names_a_bad_spacecraft_by_index():
+    with pytest.raises(ValueError) as error:
+        seasons.yearly_extremes([ct.libertad2(), "box"], ORBIT, LAUNCH, [0.0, 1.0])
+    assert str(error.value) == "spacecraft[1] must be a Spacecraft (see libertad2()), got str"
+
+
+def test_a_year_under_the_real_sun_keeps_the_internal_power():
+    days = np.array([0.0, 120.0, 240.0])
+    off = seasons.yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, days, environment=sun.environment_on)
+    on = seasons.yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, days, environment=sun.environment_on,
+                                 internal_power=3.0)
+    assert np.all(on.t_min > off.t_min + 5.0) and np.all(on.t_max > off.t_max + 3.0)
+    # against a direct solve on day 120, at that day's irradiance and |β|
+    jd = sun.julian_date(LAUNCH) + 120.0
+    direct = ct.periodic_temperature(ct.libertad2(), ORBIT.radius, abs(float(on.beta[1])),
+                                     environment=sun.environment_on(jd), internal_power=3.0)
+    assert float(on.t_max[1]) == pytest.approx(direct.t_max, abs=0.05)

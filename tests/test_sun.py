@@ -374,3 +374,24 @@ def test_the_ends_of_appendix_a_are_allowed():
     # An obliquity of ±90° is the largest allowed: the ecliptic through the poles, δ = ±λ.
     ra, dec = sun.ecliptic_to_equatorial(0.3, np.pi / 2)
     assert float(dec) == pytest.approx(0.3, abs=1e-15)
+
+
+def test_an_aware_date_is_read_in_utc_whatever_the_local_zone(monkeypatch):
+    import time
+
+    noon_utc = datetime(2019, 4, 19, 12, 0, tzinfo=timezone.utc)
+    in_tokyo = noon_utc.astimezone(timezone(timedelta(hours=9)))
+    try:
+        monkeypatch.setenv("TZ", "EST+5")                  # a machine whose clock is not on UTC
+        time.tzset()
+        assert sun.julian_date(in_tokyo) == sun.julian_date(datetime(2019, 4, 19, 12, 0))
+        assert sun.julian_date(in_tokyo) == pytest.approx(2458593.0, abs=1e-9)
+    finally:
+        monkeypatch.undo()
+        time.tzset()
+
+
+def test_a_bad_obliquity_is_named():
+    with pytest.raises(ValueError) as error:
+        sun.ecliptic_to_equatorial(1.0, np.nan)
+    assert str(error.value) == "obliquity must be finite (no NaN or infinity), got nan"

@@ -418,3 +418,22 @@ def test_transient_matches_a_direct_solve_with_callable_power_and_another_sun():
                                     internal_power=lambda nu: 2.0 + np.cos(nu))
     np.testing.assert_allclose(ours, direct, rtol=0, atol=2e-3)
     assert np.ptp(direct) > 10.0
+
+
+def test_a_transient_without_times_returns_every_solver_step_and_the_breakpoints():
+    sc, radius = ct.libertad2(), ct.ORBIT_RADIUS
+    period = ct.CircularOrbit(radius).period
+    t, temperature = ct.transient_temperature(sc, radius, 0.0, 1.5 * period, 250.0)
+    assert t.shape == temperature.shape and t[0] == 0.0 and temperature[0] == 250.0
+    assert np.all(np.diff(t) > 0) and t[-1] == pytest.approx(1.5 * period, rel=1e-12)
+    # every segment ends on a breakpoint of the load (eclipse entry, exit, terminators)
+    omega = 2 * np.pi / period
+    for nu in load_breakpoints(sc, radius, 0.0)[1:-1]:
+        assert np.min(np.abs(t - nu / omega)) < 1e-6 * period
+
+
+def test_temperature_at_names_its_argument():
+    p = ct.periodic_temperature(ct.libertad2(), ct.ORBIT_RADIUS, 0.0)
+    with pytest.raises(ValueError) as error:
+        p.temperature_at(np.nan)
+    assert str(error.value) == "time must be finite (no NaN or infinity), got nan"

@@ -311,3 +311,14 @@ def test_one_coupling_alone_is_enough():
     for kwargs in ({"conductance": 0.0}, {"radiative_coupling": 0.0}):
         solved = _periodic(**kwargs)
         assert np.all(np.isfinite(solved.component_temperature)) and np.ptp(solved.component_temperature) > 0.1
+
+
+def test_the_two_node_year_sweeps_at_the_step_asked_for():
+    from cubesat_thermal.seasons import beta_grid, bracketing_grid
+    from cubesat_thermal.two_node import two_node_yearly_extremes
+
+    days = np.arange(0.0, 40.0, 10.0)
+    step = np.radians(5.0)
+    year = two_node_yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, days, 460.8, 460.8, 1.0, 0.003, beta_step=step)
+    beta = ct.beta_angle(days, ORBIT, LAUNCH)
+    np.testing.assert_array_equal(year.sweep.beta, bracketing_grid(beta_grid(ORBIT.radius, step), beta))

@@ -115,3 +115,12 @@ def test_bad_input_messages_in_full(call, message):
     with pytest.raises(ValueError) as error:
         call()
     assert str(error.value) == message
+
+
+def test_ir_factor_at_the_exact_edge_of_the_full_view():
+    # At tilt = 90° − η the whole disk is just in front of the face: Eq 12, cos t / h²,
+    # exactly there (the partial-view formula takes over only beyond it).
+    for radius in (6678e3, 7110e3, 9000e3):
+        h = radius / k.EARTH_RADIUS
+        edge = np.pi / 2 - np.arcsin(1.0 / h)
+        assert float(ct.earth_ir_view_factor(edge, radius)) == pytest.approx(np.cos(edge) / h**2, rel=1e-12)
