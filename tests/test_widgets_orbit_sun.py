@@ -177,3 +177,9 @@ def test_sun_synchronous_helpers():
     with pytest.raises(ValueError, match="radius must lie in"):
         ct.orbit.sun_synchronous_inclination(6000e3)
     np.testing.assert_allclose(ct.units.wrap_degrees([190.0, -190.0, 180.0, 0.0]), [-170.0, 170.0, 180.0, 0.0])
+
+
+def test_a_polar_node_does_not_move(explorer):
+    explorer.controls["inclination"].value = 90.0
+    assert "the node does not move" in explorer.message.value
+    assert "Ω̇ = 0.0000°/day" in explorer.message.value and "-0.0000" not in explorer.message.value

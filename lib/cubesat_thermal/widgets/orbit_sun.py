@@ -90,7 +90,10 @@ class OrbitSunExplorer(Explorer):
     def readout(self, state):
         per_day = np.degrees(1.0) * k.SECONDS_PER_DAY
         rate = state["rate"] * per_day
-        direction = "east" if rate < 0 else ("west" if rate > 0 else "nowhere")
+        if abs(rate) < 5e-5:                            # below the digits shown (cos i = 0 up to rounding)
+            rate = 0.0
+        motion = (f"moves {'east' if rate < 0 else 'west'} {abs(rate):.4f}°/day" if rate != 0.0
+                  else "does not move")
         i_sso = state["sun_synchronous_inclination"]
         if state["sun_synchronous"]:
             verdict = "<b>Sun-synchronous</b>: the node keeps pace with the mean Sun"
@@ -101,8 +104,7 @@ class OrbitSunExplorer(Explorer):
                        f"{np.degrees(state['drift']) * 86400 * 365.25:+.1f}°/year relative to the mean Sun")
         difference = wrap_degrees(np.degrees(state["raan"] - state["sun_ra"]))
         return (f"R = {state['radius'] / 1e3:.0f} km, i = {np.degrees(state['inclination']):.1f}°: "
-                f"Ω̇ = {rate:.4f}°/day (paper's sign, Ω = Ω₀ − Ω̇t: the node moves {direction} "
-                f"{abs(rate):.4f}°/day); Sun-synchronous needs Ω̇ = {SUN_SYNCHRONOUS_RATE * per_day:.4f}°/day; "
+                f"Ω̇ = {rate:.4f}°/day (paper's sign, Ω = Ω₀ − Ω̇t: the node {motion}); Sun-synchronous needs Ω̇ = {SUN_SYNCHRONOUS_RATE * per_day:.4f}°/day; "
                 f"{verdict}.<br>"
                 f"Day {state['day']:.0f} ({state['date']:%Y-%m-%d}): "
                 f"the Sun at Ω_s = {np.degrees(state['sun_ra']):.2f}°, "
