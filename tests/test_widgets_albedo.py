@@ -117,3 +117,13 @@ def test_draw_runs():
     assert len(fig.axes) == 2
     import matplotlib.pyplot as plt
     plt.close(fig)
+
+
+def test_the_region_panel_names_its_anomaly_and_its_shades():
+    from cubesat_thermal.widgets import AlbedoExplorer
+
+    e = AlbedoExplorer()
+    e.controls["true_anomaly"].value = 100.0
+    region = e.live.axes[0]
+    assert region.title.get_text().startswith("region of Eq 24 (Fig 6) at ν = 100°: cap ")
+    assert [t.get_text() for t in region.get_legend().get_texts()] == ["lit: integrated", "dark: excluded"]

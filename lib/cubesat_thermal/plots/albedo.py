@@ -16,7 +16,7 @@ The cap geometry (θ_M, the Sun's zenith and azimuth, the terminator) comes from
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.collections import PolyCollection
-from matplotlib.patches import Rectangle
+from matplotlib.patches import Patch, Rectangle
 
 from ..earth_cap import cap_half_angle, lit_regime, lit_regime_edges, sun_zenith_azimuth, terminator_azimuth
 from ..fluxes import face_normals_local, heat_loads
@@ -272,7 +272,9 @@ class AlbedoLive(LiveFigure):
         region.set_ylim(0, 360)
         region.set_xlabel(r"polar angle $\theta$ from the zenith (°)")
         region.set_ylabel(r"azimuth $\varphi$ from $\hat{e}'_1$ (°)")
-        region.title.set_text("region of Eq 24 (Fig 6): cap partly lit")
+        region.title.set_text("region of Eq 24 (Fig 6) at ν = 000°: cap partly lit")    # the widest title
+        region.legend(handles=[Patch(color=LIT_GREY, label="lit: integrated"),
+                               Patch(color=DARK_GREY, label="dark: excluded")], loc="upper left", fontsize=7)
         self.curves = [curve.plot([], [], color=FACE_COLORS[name], lw=2.2 if name == "bottom" else 1.2,
                                   label=f"{i + 1} {name}")[0] for i, name in enumerate(self.face_names)]
         self.marks = [curve.plot([], [], "o", color=FACE_COLORS[name], ms=4)[0] for name in self.face_names]
@@ -311,7 +313,7 @@ class AlbedoLive(LiveFigure):
             self.edge_text.set_text(_edge_label(true_anomaly, beta, edge))
         self.cap.set_width(np.degrees(theta_m))
         region.set_xlim(0, np.ceil(np.degrees(theta_m)))
-        region.title.set_text(f"region of Eq 24 (Fig 6): cap {regime}")
+        region.title.set_text(f"region of Eq 24 (Fig 6) at ν = {np.degrees(true_anomaly) % 360:.0f}°: cap {regime}")
         nu_deg, here = np.degrees(orbit_true_anomaly), np.degrees(true_anomaly)
         for i, (line, mark) in enumerate(zip(self.curves, self.marks)):
             line.set_data(nu_deg, orbit_view_factors[:, i])

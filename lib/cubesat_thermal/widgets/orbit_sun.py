@@ -104,7 +104,8 @@ class OrbitSunExplorer(Explorer):
                        f"{np.degrees(state['drift']) * 86400 * 365.25:+.1f}°/year relative to the mean Sun")
         difference = wrap_degrees(np.degrees(state["raan"] - state["sun_ra"]))
         return (f"R = {state['radius'] / 1e3:.0f} km, i = {np.degrees(state['inclination']):.1f}°: "
-                f"Ω̇ = {rate:.4f}°/day (paper's sign, Ω = Ω₀ − Ω̇t: the node {motion}); Sun-synchronous needs Ω̇ = {SUN_SYNCHRONOUS_RATE * per_day:.4f}°/day; "
+                f"Ω̇ = {rate:.4f}°/day (paper's sign, Ω = Ω₀ − Ω̇t: the node {motion}); "
+                f"Sun-synchronous needs Ω̇ = {SUN_SYNCHRONOUS_RATE * per_day:.4f}°/day; "
                 f"{verdict}.<br>"
                 f"Day {state['day']:.0f} ({state['date']:%Y-%m-%d}): "
                 f"the Sun at Ω_s = {np.degrees(state['sun_ra']):.2f}°, "
