@@ -131,3 +131,13 @@ def test_draws():
     assert fig.axes[0].get_ylabel() == r"$Q_{E,i}$ (W)"
     explorer.controls["altitude_km"].value = 1500.0     # redraw at a new altitude runs
     matplotlib.pyplot.close("all")
+
+
+def test_a_regime_label_shows_only_where_its_band_holds_it():
+    from cubesat_thermal.widgets import EarthIRExplorer
+
+    e = EarthIRExplorer()
+    shown = [t.get_visible() for t in e.live.band_texts]
+    assert shown == [True, True, True]                      # 732 km: 26°, 128°, 26° wide
+    e.controls["altitude_km"].value = 300.0                 # 17°, 146°, 17°
+    assert [bool(t.get_visible()) for t in e.live.band_texts] == [False, True, False]

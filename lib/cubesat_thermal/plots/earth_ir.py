@@ -255,6 +255,7 @@ class EarthIRLive(LiveFigure):
         for band, text, (start, stop) in zip(self.bands, self.band_texts, ((0, first), (first, second), (second, 180))):
             set_band(band, start, stop)
             text.set_x(0.5 * (start + stop))
+            text.set_visible(stop - start >= 24.0)        # a label only where its band holds it
         tilt = np.radians(self.tilt)
         h = radius / k.EARTH_RADIUS
         shown = not np.isclose(radius, self.paper_radius)
