@@ -56,10 +56,10 @@ class OwnCubeSatExplorer(Explorer):
             path = mission_orbit(altitude_km * 1e3, sun_synchronous=True, ltan=ltan, launch=LAUNCH)
         else:
             path = mission_orbit(altitude_km * 1e3, np.radians(inclination_deg), raan=0.0, launch=LAUNCH)
+        heat_capacity = HEAT_CAPACITY_PER_U * int(np.prod(SIZES[size]))
         report = thermal_report(sat, path, LAUNCH, days=365.0, step_days=5.0, components={"battery": (0, 45)},
-                                attitude=attitude, beta_step=np.radians(3.0), name=size,
-                                heat_capacity=HEAT_CAPACITY_PER_U * int(np.prod(SIZES[size])))
-        return {"report": report}
+                                attitude=attitude, beta_step=np.radians(3.0), name=size, heat_capacity=heat_capacity)
+        return {"report": report, "heat_capacity": heat_capacity}
 
     def readout(self, state):
         r = state["report"]
@@ -67,7 +67,7 @@ class OwnCubeSatExplorer(Explorer):
         colour = "#2e7d32" if battery.days_outside == 0 else "#b00020"
         return (f'<span style="color:{colour}">coldest {celsius(r.coldest["temperature"]):.1f} °C, hottest '
                 f'{celsius(r.hottest["temperature"]):.1f} °C; outside 0–45 °C on {battery.days_outside:.0f} '
-                f"days ({html.escape(r.attitude.label)})</span>")
+                f"days ({html.escape(r.attitude.label)}; C = {state['heat_capacity']:.0f} J/K)</span>")
 
     def figure(self, state):
         return ReportLive(state["report"])
