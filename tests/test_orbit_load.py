@@ -363,3 +363,31 @@ def test_mirrored_faces_of_unequal_area_keep_their_own_albedo():
     nu = np.radians(np.arange(1.0, 360.0, 9.0))
     direct = ct.heat_loads(sc, R, 0.3, nu)
     np.testing.assert_allclose(load.albedo(nu), direct.albedo.sum(axis=1), rtol=0, atol=2e-3)
+
+
+def test_a_sun_pointing_geometry_is_kept_per_face_on_the_sun():
+    craft = libertad2()
+    left = load_geometry(craft, R, 0.3, attitude="sun:left")
+    top = load_geometry(craft, R, 0.3, attitude="sun:top")
+    assert top is not left and not np.array_equal(top.solar, left.solar)
+    assert load_geometry(craft, R, 0.3, attitude="sun:left") is left
+
+
+def test_the_albedo_of_many_anomalies_is_kept_and_stays_right():
+    from cubesat_thermal import orbit_load
+
+    load = orbit_heat_load(libertad2(), R, 0.3)
+    k_ = np.arange(len(load.albedo_cosine))
+
+    def series(nu):
+        return np.cos(nu[:, None] * k_) @ load.albedo_cosine + np.sin(nu[:, None] * k_) @ load.albedo_sine
+
+    orbit_load._KEPT_ALBEDO.clear()
+    for shift in range(6):                                 # six arrays of 4096 anomalies: the last four kept
+        nu = np.linspace(0.0, 2 * np.pi, 4096) + 1e-3 * shift
+        first, again = load.albedo(nu), load.albedo(nu)
+        np.testing.assert_allclose(first, series(nu), rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(again, first)
+        again[0] += 1.0                                    # a copy: changing it changes nothing kept
+        np.testing.assert_array_equal(load.albedo(nu), first)
+    assert len(orbit_load._KEPT_ALBEDO) == 4

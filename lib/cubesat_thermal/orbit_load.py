@@ -115,9 +115,7 @@ def _breakpoints(normals, radius, beta):
     points = np.sort(np.array(points))
     keep = np.concatenate([[True], np.diff(points) > _MERGE])
     points = points[keep]
-    points[-1] = TWO_PI
-    if len(points) > 1 and points[-1] - points[-2] <= _MERGE:
-        points = np.delete(points, -2)
+    points[-1] = TWO_PI              # the last point, within _MERGE of 2π, is 2π itself
     return points
 
 
