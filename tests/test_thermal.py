@@ -437,3 +437,27 @@ def test_temperature_at_names_its_argument():
     with pytest.raises(ValueError) as error:
         p.temperature_at(np.nan)
     assert str(error.value) == "time must be finite (no NaN or infinity), got nan"
+
+
+def test_a_transient_that_ends_on_a_breakpoint():
+    # t_end at ν = 90°, where the top face's terminator cuts the load: no empty last
+    # segment, no repeated time, and the value at t_end the same both ways.
+    period = ct.CircularOrbit(ct.ORBIT_RADIUS).period
+    t_end = period * 90.0 / 360.0
+    t, temperature = ct.transient_temperature(ct.libertad2(), ct.ORBIT_RADIUS, 0.0, t_end, 250.0)
+    assert np.all(np.diff(t) > 0) and t[-1] == pytest.approx(t_end, rel=1e-15)
+    _, at = ct.transient_temperature(ct.libertad2(), ct.ORBIT_RADIUS, 0.0, t_end, 250.0, times=np.array([0.0, t_end]))
+    assert at[0] == 250.0 and at[1] == pytest.approx(temperature[-1], abs=1e-9)
+
+
+def test_a_sweep_too_large_for_its_steps_says_how_large():
+    with pytest.raises(ValueError) as error:
+        ct.extremes_vs_beta(ct.libertad2(), 7110e3, np.linspace(0.0, 1.5, 400), heat_capacity=20.0)
+    assert str(error.value) == (
+        "radius 7.11e+06 m and heat_capacity 20 J/K need 961 collocation steps per orbit (8 per time constant "
+        "tau = 49.67 s), and 400 cases (surface finishes x betas) at once would need 384400 steps, more than "
+        "262144: sweep fewer betas (a coarser beta_step) or fewer finishes, or take a larger heat capacity")
+
+
+def test_the_periodic_solution_carries_its_beta():
+    assert ct.periodic_temperature(ct.libertad2(), ct.ORBIT_RADIUS, 0.4).beta == 0.4
