@@ -244,3 +244,21 @@ def test_linear_response_defaults_to_361_times_over_one_period():
 def test_jensen_gap_refuses_a_repeated_time():
     with pytest.raises(ValueError, match="time"):
         jensen_gap(np.array([0.0, 1.0, 1.0, 2.0]), np.array([270.0, 271.0, 271.0, 272.0]), 270.0)
+
+
+def test_many_modes_against_an_adaptive_quadrature():
+    # 60 modes need more than the default 96 panels (4 per mode): the highest
+    # coefficient against scipy's quad, piece by piece between the breakpoints.
+    from scipy.integrate import quad
+
+    load = orbit_heat_load(ct.libertad2(), ct.ORBIT_RADIUS, 0.0)
+    series = fourier_coefficients(load, 60)
+    n, pieces = 60, load.breakpoints
+    a_n = sum(quad(lambda nu: float(load(nu)) * np.cos(n * nu), a, b, limit=400, epsabs=1e-11)[0]
+              for a, b in zip(pieces[:-1], pieces[1:])) / np.pi
+    assert series.cosine[-1] == pytest.approx(a_n, abs=1e-8)
+
+
+def test_jensen_gap_of_two_samples():
+    # the trapezoid over [0, P] of a straight line: its mean minus T0
+    assert jensen_gap(np.array([0.0, 10.0]), np.array([270.0, 272.0]), 270.5) == pytest.approx(0.5, abs=1e-12)
