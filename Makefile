@@ -125,9 +125,9 @@ mutants:
 	  start=$$(date +%s); \
 	  (cd $$d && env -u PYTHONPATH $(CURDIR)/$(MUTMUT_VENV)/bin/mutmut run --max-children $(MUTMUT_CHILDREN) $(if $(MUTANT_NAMES),'$(MUTANT_NAMES)') >run.log 2>&1 || true; \
 	   $(CURDIR)/$(MUTMUT_VENV)/bin/mutmut results --all true >results.txt 2>&1 || true); \
-	  killed=$$(grep -c ': killed' $$d/results.txt || true); \
+	  killed=$$(grep -c ': killed' $$d/results.txt || true); slow=$$(grep -c ': timeout' $$d/results.txt || true); \
 	  total=$$(grep ': ' $$d/results.txt | grep -vc ': not checked' || true); \
-	  echo "$$m: $$killed killed of $$total mutants in $$(( $$(date +%s) - start )) s (survivors: $$d/results.txt)"; \
+	  echo "$$m: $$killed killed and $$slow timed out (caught: the tests never passed) of $$total mutants in $$(( $$(date +%s) - start )) s (survivors: $$d/results.txt)"; \
 	  test "$$killed" -gt 0 || { echo "$$m: nothing killed, so the tests did not run the mutants: see $$d/run.log"; exit 1; }; \
 	done
 
