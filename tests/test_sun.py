@@ -395,3 +395,27 @@ def test_a_bad_obliquity_is_named():
     with pytest.raises(ValueError) as error:
         sun.ecliptic_to_equatorial(1.0, np.nan)
     assert str(error.value) == "obliquity must be finite (no NaN or infinity), got nan"
+
+
+def test_julian_date_across_a_century_that_is_not_a_leap_year():
+    # 2100 is not a leap year: the Gregorian correction (Meeus, ch. 7) changes there.
+    assert sun.julian_date(datetime(2100, 3, 1)) == 2488128.5
+    assert sun.julian_date(datetime(2100, 2, 28)) == 2488127.5
+    assert isinstance(sun.julian_date(datetime(2000, 1, 1, 12)), float)
+
+
+def test_an_obliquity_of_minus_ninety_degrees_is_allowed():
+    ra, dec = sun.ecliptic_to_equatorial(1.0, -np.pi / 2)
+    assert np.isfinite(ra) and float(dec) == pytest.approx(-1.0, abs=1e-12)      # sin δ = sin ε sin λ
+
+
+def test_the_solstices_of_the_mission_year_within_a_sample():
+    # 2019-06-21 15:54 UTC and 2019-12-22 04:19 UTC; samples every 6 h find them to within 4 h.
+    from cubesat_thermal.constants import LAUNCH_DATE
+    from cubesat_thermal.sun import equinoxes_and_solstices
+
+    events = dict((name, day) for day, name in equinoxes_and_solstices(np.arange(0.0, 365.25, 0.25), LAUNCH_DATE))
+    for name, instant in (("June solstice", datetime(2019, 6, 21, 15, 54)),
+                          ("December solstice", datetime(2019, 12, 22, 4, 19))):
+        found = LAUNCH_DATE + timedelta(days=events[name])
+        assert abs((found - instant).total_seconds()) < 4 * 3600
