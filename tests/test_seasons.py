@@ -298,7 +298,7 @@ def test_verdict_rows_name_each_spacecraft_and_its_optics():
     rows = seasons.verdict_rows(year, band=(273.15, 333.15))
     assert [r["eps_u"] for r in rows] == [None, None]
     assert rows[0]["t_min"] == 268.0 and rows[0]["t_min_day"] == 1.0 and rows[0]["days_below"] == pytest.approx(1.5)
-    assert rows[1]["t_max"] == 342.0 and rows[1]["days_above"] == pytest.approx(2.0)
+    assert rows[1]["t_max"] == 342.0 and rows[1]["t_max_day"] == 2.0 and rows[1]["days_above"] == pytest.approx(2.0)
     rows = seasons.verdict_rows(year, emissivities=[0.05, 0.1], band=(273.15, 333.15))
     assert [r["eps_u"] for r in rows] == [0.05, 0.1]
 
@@ -343,3 +343,43 @@ def test_a_year_under_the_real_sun_keeps_the_internal_power():
     direct = ct.periodic_temperature(ct.libertad2(), ORBIT.radius, abs(float(on.beta[1])),
                                      environment=sun.environment_on(jd), internal_power=3.0)
     assert float(on.t_max[1]) == pytest.approx(direct.t_max, abs=0.05)
+
+
+def test_yearly_extremes_say_what_they_refuse():
+    cases = [
+        (lambda: seasons.yearly_extremes(3.0, ORBIT, LAUNCH, [0.0, 1.0]),
+         "spacecraft must be a Spacecraft or a sequence of them, got float"),
+        (lambda: seasons.yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, [0.0, 1.0], beta_step=0.0),
+         "beta_step must lie in (0, 0.785398] rad, got 0.0"),
+        (lambda: seasons.yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, [0.0, 1.0],
+                                         environment=lambda jd: Environment(albedo=0.3 + 1e-3 * (jd % 2))),
+         "environment(jd) may vary only the solar irradiance over the mission: its albedo and earth_ir must be "
+         "the same every day"),
+        (lambda: seasons.beta_year_summary([0.0, 1.0, 1.0, 2.0], ORBIT, LAUNCH),
+         "days must be a 1-D increasing array of at least two days, got shape (4,)"),
+    ]
+    for call, message in cases:
+        with pytest.raises(ValueError) as error:
+            call()
+        assert str(error.value) == message
+
+
+def test_a_sun_pointing_side_face_reads_the_year_at_signed_beta():
+    # Pointing the left face at the Sun makes the two sides of the orbit plane differ:
+    # the sweep must cover −90° … 90°.
+    year = seasons.yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, [0.0, 100.0], beta_step=np.radians(5.0),
+                                   attitude="sun:left")
+    grid = seasons.beta_grid(ORBIT.radius, np.radians(5.0))
+    np.testing.assert_array_equal(year.sweep.beta, np.concatenate([-grid[:0:-1], grid]))
+
+
+def test_the_eclipse_free_days_are_the_spans_lengths():
+    orbit = ct.CircularOrbit(7110e3, inclination=np.radians(98.0), raan=np.radians(94.0))
+    summary = seasons.beta_year_summary(np.arange(0.0, 365.0, 1.0), orbit, LAUNCH)
+    (start, stop), = summary["eclipse_free"]
+    days = np.arange(0.0, 365.0, 1.0)
+    beta = np.abs(ct.beta_angle(days, orbit, LAUNCH))
+    xi = orbit.eclipse_half_angle
+    inside = (days > start) & (days < stop)
+    assert np.all(beta[inside] >= xi) and np.all(beta[~inside] < xi)          # the days past ξ, and only those
+    assert summary["eclipse_free_days"] == pytest.approx(stop - start, abs=1e-12) and stop - start > 20
