@@ -322,3 +322,36 @@ def test_the_two_node_year_sweeps_at_the_step_asked_for():
     year = two_node_yearly_extremes(ct.libertad2(), ORBIT, LAUNCH, days, 460.8, 460.8, 1.0, 0.003, beta_step=step)
     beta = ct.beta_angle(days, ORBIT, LAUNCH)
     np.testing.assert_array_equal(year.sweep.beta, bracketing_grid(beta_grid(ORBIT.radius, step), beta))
+
+
+def test_the_two_node_solution_carries_its_parameters_and_t0_with_power():
+    sc = ct.libertad2()
+    r = two_node_periodic(sc, R, 0.0, 460.8, 460.8, 1.0, 0.003, internal_power=2.0)
+    assert (r.shell_heat_capacity, r.component_heat_capacity, r.conductance, r.radiative_coupling) == (
+        460.8, 460.8, 1.0, 0.003)
+    # Eq 28 with the dissipated power added to the mean load
+    assert r.t0 == pytest.approx(((r.q0 + 2.0) / (k.STEFAN_BOLTZMANN * sc.a_eff)) ** 0.25, rel=1e-12)
+
+
+def test_the_harvested_mean_is_a_constant_power_in_the_two_node_model():
+    from cubesat_thermal.orbit_load import load_geometry
+
+    sc = ct.libertad2()
+    mean = load_geometry(sc, R, 0.3).harvested(sc).mean
+    assert mean > 1.0
+    as_mean = two_node_periodic(sc, R, 0.3, 460.8, 460.8, 1.0, 0.003, internal_power="harvested_mean")
+    constant = two_node_periodic(sc, R, 0.3, 460.8, 460.8, 1.0, 0.003, internal_power=mean)
+    as_made = two_node_periodic(sc, R, 0.3, 460.8, 460.8, 1.0, 0.003, internal_power="harvested")
+    np.testing.assert_allclose(as_mean.component_temperature, constant.component_temperature, rtol=0, atol=1e-6)
+    assert np.abs(as_made.component_temperature - constant.component_temperature).max() > 0.05
+
+
+def test_a_box_whose_sides_differ_in_emissivity_alone_is_read_at_signed_beta():
+    import dataclasses
+
+    faces = tuple(dataclasses.replace(f, emissivity=0.5) if f.name == "left" else f for f in ct.libertad2().faces)
+    year = two_node_year(ct.Spacecraft(faces), ORBIT, LAUNCH, [0.0, 10.0])
+    assert year.signed and not two_node_year(ct.libertad2(), ORBIT, LAUNCH, [0.0, 10.0]).signed
+    with pytest.raises(ValueError) as error:
+        two_node_year(ct.libertad2(), ORBIT, LAUNCH, [0.0, 10.0], beta_step=0.0)
+    assert str(error.value) == "beta_step must lie in (0, 0.785398] rad, got 0.0"
