@@ -24,6 +24,15 @@ LAUNCH = _dt.datetime(2026, 3, 1)
 HEAT_CAPACITY_PER_U = 1000.0
 
 
+def box(size, alpha_u, eps_u):
+    """The explorer's satellite: a box of ``size`` (a key of :data:`SIZES`) with bare
+    absorptivity ``alpha_u`` and emissivity ``eps_u`` and cells on 60 % of every face but
+    the nadir one, and its heat capacity, J/K (:data:`HEAT_CAPACITY_PER_U` per unit)."""
+    cells = {name: 0.6 for name in FACE_NAMES if name != "bottom"}
+    sat = cubesat(SIZES[size], absorptivity=alpha_u, emissivity=eps_u, cells=cells)
+    return sat, HEAT_CAPACITY_PER_U * int(np.prod(SIZES[size]))
+
+
 class OwnCubeSatExplorer(Explorer):
     """Box size, bare finish (cells on every face but nadir, 60 % covered), orbit
     (altitude; Sun-synchronous at an LTAN, or an inclination with the node at 0° at
@@ -50,13 +59,11 @@ class OwnCubeSatExplorer(Explorer):
         super().__init__(controls, draw=draw)
 
     def compute(self, size, alpha_u, eps_u, altitude_km, orbit, ltan, inclination_deg, attitude):
-        cells = {name: 0.6 for name in FACE_NAMES if name != "bottom"}
-        sat = cubesat(SIZES[size], absorptivity=alpha_u, emissivity=eps_u, cells=cells)
+        sat, heat_capacity = box(size, alpha_u, eps_u)
         if orbit == "Sun-synchronous":
             path = mission_orbit(altitude_km * 1e3, sun_synchronous=True, ltan=ltan, launch=LAUNCH)
         else:
             path = mission_orbit(altitude_km * 1e3, np.radians(inclination_deg), raan=0.0, launch=LAUNCH)
-        heat_capacity = HEAT_CAPACITY_PER_U * int(np.prod(SIZES[size]))
         report = thermal_report(sat, path, LAUNCH, days=365.0, step_days=5.0, components={"battery": (0, 45)},
                                 attitude=attitude, beta_step=np.radians(3.0), name=size, heat_capacity=heat_capacity)
         return {"report": report, "heat_capacity": heat_capacity}
