@@ -5,7 +5,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: book pdf tex-tools test lab bench mutants lock clean
+.PHONY: book pdf tex-tools test test-portable execute lab bench mutants lock clean
 
 $(STAMP): requirements.lock pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -63,14 +63,40 @@ pdf: tex-tools $(STAMP)
 	@echo "Wrote $(PDF)"
 	@if [ -f _build/html/index.html ]; then $(MAKE) --no-print-directory book; fi
 
-## test: library unit tests and doctests, the built pages in Chromium (skipped, saying
-## so, without a build or Chromium), then every notebook re-executed under nbval
+## test: library unit tests and doctests (on every core, pytest-xdist), the built pages in
+## Chromium and the chapters in a live JupyterLab (skipped, saying so, without a build or
+## Chromium), then every notebook re-executed under nbval (one notebook per core)
+UNIT_TESTS := tests --doctest-modules lib/cubesat_thermal --ignore=tests/browser --ignore=tests/live --ignore=tests/pdf
+NBVAL := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n auto --dist loadfile notebooks
 test: $(STAMP)
 	$(VENV)/bin/ruff check .
-	$(PY) -m pytest tests --doctest-modules lib/cubesat_thermal
+	$(PY) -m pytest -n auto $(UNIT_TESTS) --durations=25
+	$(PY) -m pytest tests/browser tests/live tests/pdf
 	@if ls notebooks/*.ipynb >/dev/null 2>&1; then \
-	  $(PY) -m pytest --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env notebooks; \
+	  $(PY) -m pytest $(NBVAL); \
 	else echo "notebooks/ holds no chapter yet: nbval had nothing to execute"; fi
+
+## test-portable: the stored notebooks replayed under nbval with NumPy's SIMD kernels above
+## the baseline switched off (NPY_DISABLE_CPU_FEATURES set to every group this NumPy can
+## dispatch), so their last bits come out as on another CPU; it fails if NumPy still
+## finds one of them, so the replay cannot pass by changing nothing
+test-portable: $(STAMP)
+	@groups="$$($(PY) -c 'from numpy._core import _multiarray_umath as m; print(" ".join(m.__cpu_dispatch__))')"; \
+	echo "NPY_DISABLE_CPU_FEATURES=\"$$groups\""; \
+	NPY_DISABLE_CPU_FEATURES="$$groups" $(PY) -c 'import sys, numpy as np; \
+	  from numpy._core import _multiarray_umath as m; \
+	  on = [f for f in m.__cpu_dispatch__ if m.__cpu_features__.get(f)]; \
+	  print("SIMD groups in use above the baseline", m.__cpu_baseline__, ":", on or "none"); \
+	  sys.exit(1 if on else 0)' && \
+	NPY_DISABLE_CPU_FEATURES="$$groups" $(PY) -m pytest $(NBVAL)
+
+## execute: run every chapter notebook again and store it with its outputs and widget
+## state (what nbval then compares); NOTEBOOKS='notebooks/05-*.ipynb' for some of them
+NOTEBOOKS ?= notebooks/*.ipynb
+execute: $(STAMP)
+	MPLCONFIGDIR=$(CURDIR)/_build/matplotlib $(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \
+	  --ExecutePreprocessor.store_widget_state=True --ExecutePreprocessor.timeout=600 \
+	  --ExecutePreprocessor.kernel_name=python3 $(NOTEBOOKS)
 
 ## lab: JupyterLab on the notebooks, for class (jupyterlab-myst renders the MyST markup)
 lab: $(STAMP)
