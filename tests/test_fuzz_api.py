@@ -36,7 +36,8 @@ _SKIP_TYPES = (ct.Spacecraft, ct.Face, ct.CircularOrbit, datetime.datetime, str,
 #: filled by the library (they do not validate, by design).
 NOT_CALLED = {"ORBIT_RADIUS", "HEAT_CAPACITY", "HeatLoads", "LoadFactors", "MeanLoadEstimate", "MonteCarloEstimate",
               "TwoNodeExtremes", "TwoNodeTemperature", "TwoNodeYear", "TwoNodeYearlyExtremes", "YearlyExtremes",
-              "OrbitHeatLoad", "PeriodicTemperature", "TemperatureExtremes", "FourierSeries", "LinearResponse"}
+              "OrbitHeatLoad", "PeriodicTemperature", "NetworkTemperature", "TemperatureExtremes", "FourierSeries",
+              "LinearResponse"}
 
 
 class CallTimedOut(BaseException):
@@ -90,6 +91,7 @@ datetimes = st.datetimes(datetime.datetime(1950, 1, 1), datetime.datetime(2040, 
 orbits = st.builds(ct.CircularOrbit, floats(6578e3, 8378e3), floats(0.0, np.pi), floats(-10.0, 10.0))
 _SERIES = ct.fourier_coefficients(ct.orbit_heat_load(ct.libertad2(), 7110e3, 0.0), 4)
 _LOAD = ct.orbit_heat_load(ct.libertad2(), 7110e3, 0.0)
+_NODES = (ct.Node("shell", 460.8, "all"), ct.Node("components", 400.0), ct.Node("battery", 60.8, power=0.5))
 
 #: parameter name -> (strategy of valid values, list of bad values beyond GENERIC_BAD).
 STRATEGIES = {
@@ -164,6 +166,20 @@ STRATEGIES = {
     "mean_motion": (floats(1e-4, 2e-3), [0.0, -1e-3]),
     "time": (st.one_of(st.none(), arrays(0.0, 6000.0, 2, 6).map(np.sort)), [[[0.0]]]),
     "temperature": (arrays(100.0, 400.0, 2, 6), [[[1.0]]]),
+    "power": (floats(0.0, 20.0), [-1.0]),
+    "nodes": (st.just(_NODES), [(), ("x",), (_NODES[1],)]),
+    "conductances": (st.sampled_from([{("shell", "components"): 0.5, ("components", "battery"): 0.2},
+                                      {("shell", "components"): 100.0, ("shell", "battery"): 1e-3}]),
+                     [{("shell", "x"): 1.0}, {("shell", "shell"): 1.0}, {("shell", "components"): -1.0}, {1: 2}]),
+    "radiative_couplings": (st.sampled_from([None, {}, {("shell", "components"): 0.003}]),
+                            [{("shell", "x"): 0.1}, {("battery", "battery"): 0.1}, {("shell", "battery"): -0.1}]),
+    "network": (st.sampled_from([ct.network.single_node(),
+                                 ct.network.shell_and_components(460.8, 460.8, 0.02, 0.003),
+                                 ct.ThermalNetwork(_NODES, {("shell", "components"): 0.5,
+                                                            ("components", "battery"): 0.2})]),
+                [ct.libertad2(), _NODES]),
+    "rtol": (floats(1e-8, 1e-4), [0.0, -1e-6, 0.5]),
+    "atol": (floats(1e-8, 1e-4), [0.0, -1e-6]),
 }
 
 #: Parameters whose valid values depend on others: (function, parameter) -> builder of
@@ -178,6 +194,7 @@ DEPENDENT = {
     ("Face", "normal"): lambda a, draw: draw(unit_vector),         # one face, one normal
     # The electric fraction f_c η is light taken from the absorbed part: at most 1 − α.
     ("Face", "electric_fraction"): lambda a, draw: draw(st.floats(0.0, max(0.0, 1.0 - a["absorptivity"]))),
+    ("Node", "faces"): lambda a, draw: draw(st.sampled_from(["all", (), ("top", "bottom"), "+X"])),
     ("jensen_gap", "time"): lambda a, draw: np.linspace(0.0, 6000.0, len(a["temperature"])),
 }
 

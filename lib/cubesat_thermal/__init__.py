@@ -7,11 +7,12 @@
 (2,)
 """
 
-from . import collocation, earth_cap, environment, linear, orbit_load, power, raytrace_checks, tables, units  # noqa: F401  (modules, as ct.linear …)
+from . import collocation, earth_cap, environment, linear, network, orbit_load, power, raytrace_checks, tables, units  # noqa: F401,E501  (modules, as ct.linear …)
 from .constants import HEAT_CAPACITY, ORBIT_RADIUS
 from .environment import Environment
 from .fluxes import HeatLoads, LoadFactors, heat_loads, load_factors
 from .fourier import FourierSeries, LinearResponse, fourier_coefficients, jensen_gap, linear_response
+from .network import NetworkTemperature, Node, ThermalNetwork, network_periodic, network_transient
 from .orbit import CircularOrbit, eclipse_half_arc, in_eclipse, sun_direction_local
 from .orbit_load import OrbitHeatLoad, load_breakpoints, orbit_heat_load
 from .power import (
@@ -77,6 +78,7 @@ __all__ = [
     "HARVESTED", "HARVESTED_MEAN", "harvested_power", "internal_power_budget", "orbit_harvested_power",
     "orbit_mean_harvested_power",
     "CircularOrbit", "eclipse_half_arc", "in_eclipse", "sun_direction_local",
+    "Node", "ThermalNetwork", "NetworkTemperature", "network_periodic", "network_transient",
     "earth_ir_view_factor", "albedo_view_factor",
     "HeatLoads", "LoadFactors", "heat_loads", "load_factors",
     "julian_date", "solar_vector", "sun_mean_anomaly", "sun_right_ascension_declination", "beta_angle",

@@ -22,8 +22,9 @@ states and their rates. The pieces:
   bidiagonal linear system, a first-order linear recurrence that numpy solves with
   cumulative sums (:func:`periodic_recurrence`, no Python loop over steps), vectorised
   over any leading shape (β, surface finishes);
-* :func:`periodic_affine_recurrence` is the same for 2-vectors (the two-node model's
-  Radau IIA Newton steps), by a prefix scan of the affine maps;
+* :func:`periodic_affine_recurrence` is the same for vectors (the Radau IIA Newton
+  steps of a network of two or more nodes, :mod:`~cubesat_thermal.network`), by a
+  prefix scan of the affine maps;
 * :func:`newton_converged` is the stopping test both Newton iterations use;
 * :func:`hermite_cubic` and :func:`hermite_coefficients` give a step's cubic, and
   :func:`cubic_extremes` the min and max of a piecewise cubic over the period, between
@@ -153,27 +154,33 @@ def periodic_recurrence(a, b):
 
 
 def periodic_affine_recurrence(a, b):
-    """Solve x_{k+1} = a_k x_k + b_k (k = 0 … N−1) with x_N = x_0, for 2-vectors:
-    ``a`` (..., N, 2, 2), ``b`` (..., N, 2). The inclusive prefix composition of the
-    affine maps (Hillis–Steele doubling: log₂ N rounds of batched products) gives
-    x_{k+1} = Φ_k x_0 + y_k; periodicity fixes x_0 = (I − Φ_{N−1})⁻¹ y_{N−1}. The
-    matrix-vector products are written out term by term (the sums einsum would form, in
-    its order, without its overhead on many 2 × 2 stacks)."""
-    n = a.shape[-3]
+    """Solve x_{k+1} = a_k x_k + b_k (k = 0 … N−1) with x_N = x_0, for m-vectors:
+    ``a`` (..., N, m, m), ``b`` (..., N, m) (the block-cyclic system of a network's
+    Newton step). The inclusive prefix composition of the affine maps (Hillis–Steele
+    doubling: log₂ N rounds of batched products) gives x_{k+1} = Φ_k x_0 + y_k;
+    periodicity fixes x_0 = (I − Φ_{N−1})⁻¹ y_{N−1}. For 2-vectors the matrix-vector
+    products are written out term by term (the sums einsum would form, in its order,
+    without its overhead on many 2 × 2 stacks)."""
+    n, m = a.shape[-3], a.shape[-1]
+
+    def times(mat, vec):                                        # mat @ vec on stacks
+        if m == 2:
+            return mat[..., 0] * vec[..., None, 0] + mat[..., 1] * vec[..., None, 1]
+        return (mat @ vec[..., None])[..., 0]
+
     pa, pb = a.copy(), b.copy()
     d = 1
     while d < n:
         na, nb = pa.copy(), pb.copy()
         na[..., d:, :, :] = pa[..., d:, :, :] @ pa[..., :-d, :, :]
-        head, tail = pa[..., d:, :, :], pb[..., :-d, :]         # head @ tail, summed as einsum does
-        nb[..., d:, :] = (head[..., 0] * tail[..., None, 0] + head[..., 1] * tail[..., None, 1]) + pb[..., d:, :]
+        nb[..., d:, :] = times(pa[..., d:, :, :], pb[..., :-d, :]) + pb[..., d:, :]
         pa, pb = na, nb
         d *= 2
-    x0 = np.linalg.solve(np.eye(2) - pa[..., -1, :, :], pb[..., -1, :, None])[..., 0]
+    x0 = np.linalg.solve(np.eye(m) - pa[..., -1, :, :], pb[..., -1, :, None])[..., 0]
     x = np.empty_like(b)
     x[..., 0, :] = x0
-    prefix, start = pa[..., :-1, :, :], x0[..., None, None, :]
-    x[..., 1:, :] = (prefix[..., 0] * start[..., 0] + prefix[..., 1] * start[..., 1]) + pb[..., :-1, :]
+    start = np.broadcast_to(x0[..., None, :], pb[..., :-1, :].shape)
+    x[..., 1:, :] = times(pa[..., :-1, :, :], start) + pb[..., :-1, :]
     return x
 
 

@@ -72,14 +72,12 @@ from .collocation import (
     check_steps,
     cubic_extremes,
     locate_step,
-    newton_converged,
-    periodic_affine_recurrence,
-    periodic_next,
     refined_steps,
     step_grid,
 )
 from .constants import TWO_PI
 from .environment import PAPER, check_environment
+from .network import RADAU_NODES, cubic_coefficients, radau_collocation, radau_mean
 from .orbit import CircularOrbit, check_betas, check_radius, check_single_beta
 from .orbit_load import ALBEDO_SAMPLES, OrbitHeatLoad, load_geometry
 from .power import HARVESTED, HARVESTED_MEAN, check_internal_power, evaluate_callable_power
@@ -129,23 +127,9 @@ def _check_loads(loads, spacecraft, radius, betas, name):
 
 
 # ------------------------------------------------------------------ the collocation
-
-_ROOT6 = np.sqrt(6.0)
-#: Radau IIA, three stages (order 5, stage order 3, L-stable, stiffly accurate): nodes
-#: c_j in the step, the coefficients a_ij, and the weights b_j = a_3j (the last stage is
-#: the end of the step).
-RADAU_NODES = np.array([(4.0 - _ROOT6) / 10.0, (4.0 + _ROOT6) / 10.0, 1.0])
-RADAU_MATRIX = np.array([
-    [(88.0 - 7.0 * _ROOT6) / 360.0, (296.0 - 169.0 * _ROOT6) / 1800.0, (-2.0 + 3.0 * _ROOT6) / 225.0],
-    [(296.0 + 169.0 * _ROOT6) / 1800.0, (88.0 + 7.0 * _ROOT6) / 360.0, (-2.0 - 3.0 * _ROOT6) / 225.0],
-    [(16.0 - _ROOT6) / 36.0, (16.0 + _ROOT6) / 36.0, 1.0 / 9.0],
-])
-RADAU_WEIGHTS = RADAU_MATRIX[2]
-
-# The collocation cubic of a step through s = 0, c1, c2, 1: u(s) = Σ_m coefficient_m s^m
-# with (coefficient_0 … coefficient_3) = _CUBIC @ (T_k, Y1, Y2, Y3).
-_CUBIC = np.linalg.inv(np.vander(np.concatenate([[0.0], RADAU_NODES]), 4, increasing=True))
-
+# The shell and the components are a network of two nodes (network.shell_and_components):
+# the collocation is the network's Radau IIA (network.radau_collocation), here on the
+# stage arrays of many β at once.
 
 def _stage_arrays(loads, steps, powers=None):
     """Q_tot at the three Radau nodes of every step (the last, the step's end, is
@@ -170,96 +154,18 @@ def _stage_arrays(loads, steps, powers=None):
     return np.array(start), np.array(width), np.array(q), np.array(p)
 
 
-def _rates(ts, tc, q, c_s, c_c, g, sr, sa, p=0.0):
-    """f = dT/dt (K/s) of both nodes, stacked on a last axis of 2; ``sr`` σ A_r ε_r,
-    ``sa`` σ A_eff (W/K⁴); ``p`` the power dissipated in the components, W."""
-    ts4, tc4 = ts**4, tc**4
-    link = g * (ts - tc) + sr * (ts4 - tc4)
-    return np.stack([(q - sa * ts4 - link) / c_s, (link + p) / c_c], axis=-1)
-
-
-def _jacobian(ts, tc, c_s, c_c, g, sr, sa):
-    """∂f/∂T, shape (..., 2, 2): rows (shell, components), columns (T_s, T_c)."""
-    ds = g + 4.0 * sr * ts**3
-    dc = g + 4.0 * sr * tc**3
-    jac = np.empty(ts.shape + (2, 2))
-    jac[..., 0, 0] = -(4.0 * sa * ts**3 + ds) / c_s
-    jac[..., 0, 1] = dc / c_s
-    jac[..., 1, 0] = ds / c_c
-    jac[..., 1, 1] = -dc / c_c
-    return jac
-
-
-def _radau_combination(f):
-    """Σ_i a_ji f_i over the stages of ``f`` (..., 3, c), as ``einsum("ji,...ic->...jc")``
-    sums it (the same terms in the same order), without einsum's overhead on many small
-    stacks."""
-    a = RADAU_MATRIX
-    return (a[:, 0, None] * f[..., None, 0, :] + a[:, 1, None] * f[..., None, 1, :]
-            + a[:, 2, None] * f[..., None, 2, :])
-
-
-def _times_vector(m, v):
-    """m @ v for stacks of n × 2 matrices ``m`` (..., n, 2) and 2-vectors ``v`` (..., 2),
-    as ``einsum("...ij,...j->...i")`` sums it, term by term."""
-    return m[..., 0] * v[..., None, 0] + m[..., 1] * v[..., None, 1]
-
-
-def _collocation(h, q, c_s, c_c, g, sr, sa, guess, tolerance=1e-7, max_iterations=40, p=0.0):
-    """Periodic Radau IIA collocation of the two-node equations by Newton's method.
-
-    ``h`` (..., N) step lengths, s; ``q`` (..., N, 3) loads at the three nodes of each
-    step, W; ``p`` the components' dissipation there, W (same shape, or 0); ``guess``
-    (...) K, both nodes. Unknowns: the step-start temperatures x_k
-    and the stage temperatures Y_kj (j = 1, 2, 3; Y_k3 = x_{k+1}) of both nodes, with
-        Y_kj = x_k + h Σ_i a_ji f(Y_ki, Q_ki).
-    Linearised, each step's six stage equations give δY_k = P_k δx_k + p_k (a batched
-    6 × 6 solve), so δx_{k+1} = P_k3 δx_k + p_k3: a periodic affine recurrence in
-    2-vectors (:func:`~cubesat_thermal.collocation.periodic_affine_recurrence`). Returns x (..., N, 2) and the stages
-    (..., N, 3, 2), K.
-    """
-    shape = h.shape
-    x = np.broadcast_to(guess[..., None, None], shape + (2,)).copy()
-    stages = np.broadcast_to(x[..., None, :], shape + (3, 2)).copy()
-    hh = h[..., None, None]
-    eye6 = np.eye(6)
-    lift = np.tile(np.eye(2), (3, 1))                                     # (6, 2): [I; I; I]
-    previous = np.inf
-    for _ in range(max_iterations):
-        f = _rates(stages[..., 0], stages[..., 1], q, c_s, c_c, g, sr, sa, p)  # (..., N, 3, 2)
-        residual = stages - x[..., None, :] - hh * _radau_combination(f)
-        jac = _jacobian(stages[..., 0], stages[..., 1], c_s, c_c, g, sr, sa)   # (..., N, 3, 2, 2)
-        # M = I − h (a_ji J_i) as a 6 × 6 block matrix, rows (j, node), columns (i, node).
-        blocks = RADAU_MATRIX[:, :, None, None] * jac[..., None, :, :, :]     # (..., N, 3, 3, 2, 2)
-        m = eye6 - h[..., None, None] * np.swapaxes(blocks, -3, -2).reshape(shape + (6, 6))
-        rhs = np.concatenate([np.broadcast_to(lift, shape + (6, 2)), -residual.reshape(shape + (6, 1))], axis=-1)
-        solved = np.linalg.solve(m, rhs)                                    # (..., N, 6, 3)
-        gain, offset = solved[..., :2], solved[..., 2]
-        dx = periodic_affine_recurrence(gain[..., 4:, :], offset[..., 4:])
-        d_stages = (_times_vector(gain, dx) + offset).reshape(shape + (3, 2))
-        stages += d_stages
-        x += dx
-        size = max(np.abs(dx).max(), np.abs(d_stages).max())
-        # Stage 3 is x_{k+1}; keep them one (they agree to rounding after the update).
-        stages[..., 2, :] = periodic_next(x, axis=-2)
-        if newton_converged(size, previous, tolerance):
-            break
-        previous = size
-    else:   # pragma: no cover - Newton converges in a handful of iterations on this problem
-        raise RuntimeError(f"the two-node Newton iteration did not converge (last correction {size:.3g} K)")
-    return x, stages
-
-
-def _cubic_coefficients(x, stages):
-    """Coefficients (..., N, 4, 2) of each step's collocation cubic in s ∈ [0, 1]."""
-    points = np.concatenate([x[..., None, :], stages], axis=-2)            # (..., N, 4, 2)
-    return np.einsum("mj,...jc->...mc", _CUBIC, points)
-
-
 def _cubic_extremes(coefficients):
     """min and max over the period of the piecewise collocation cubics (coefficients
     (..., N, 4, 2)), (..., 2) each, by :func:`~cubesat_thermal.collocation.cubic_extremes`."""
     return cubic_extremes(np.moveaxis(coefficients, -1, -3))
+
+
+def _network_matrices(parameters, effective_area):
+    """C, σ(εA), L_G and σ L_R of the shell (every face) and the components (none)."""
+    c_s, c_c, g, r = parameters
+    coupling = np.array([[0.0, 1.0], [1.0, 0.0]])
+    return (np.array([c_s, c_c]), k.STEFAN_BOLTZMANN * np.array([effective_area, 0.0]),
+            g * (np.eye(2) - coupling), k.STEFAN_BOLTZMANN * r * (np.eye(2) - coupling))
 
 
 def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=None):
@@ -287,9 +193,9 @@ def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=No
             stage_cache[steps] = _stage_arrays(loads, steps, powers)
         start, width, q, p = stage_cache[steps]
     h = width / omega
-    x, stages = _collocation(h, q, c_s, c_c, g, sr, sa, t0, p=p)
+    x, stages = radau_collocation(h, np.stack([q, p], axis=-1), *_network_matrices(parameters, effective_area), t0)
     if powers is not None:                   # the mean the collocation integrates
-        p0 = _radau_mean(h, p, period)
+        p0 = radau_mean(h, p, period)
         t0 = equilibrium_temperature(q0 + p0, effective_area)
     return start, width, h, x, stages, q0, t0, p0
 
@@ -315,12 +221,6 @@ def _internal_powers(internal_power, geometries, spacecraft, allow_callable):
         return [power.value] * len(geometries)
     harvested = [g.harvested(spacecraft) for g in geometries]
     return harvested if power.kind == HARVESTED else [h.mean for h in harvested]
-
-
-def _radau_mean(h, values, period):
-    """Period mean of a quantity given at the Radau nodes (..., N, 3): Σ h Σ_j b_j v_j / P
-    (exact for the collocation cubic)."""
-    return np.sum(h * (values @ RADAU_WEIGHTS), axis=-1) / period
 
 
 # ------------------------------------------------------------------ one orbit
@@ -427,10 +327,10 @@ def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_h
     start, width, h, x, stages, q0, t0, p0 = _solve([heat_load], spacecraft.a_eff, parameters, steps, powers)
     start, h, x, stages = start[0], h[0], x[0], stages[0]
     omega, period = heat_load.mean_motion, heat_load.period
-    coefficients = _cubic_coefficients(x, stages)
+    coefficients = cubic_coefficients(x, stages)
     lows, highs = _cubic_extremes(coefficients)
-    means = _radau_mean(h, np.moveaxis(stages, -1, 0), period)
-    emitted = k.STEFAN_BOLTZMANN * spacecraft.a_eff * _radau_mean(h, stages[..., 0] ** 4, period)
+    means = radau_mean(h, np.moveaxis(stages, -1, 0), period)
+    emitted = k.STEFAN_BOLTZMANN * spacecraft.a_eff * radau_mean(h, stages[..., 0] ** 4, period)
     nu = np.append(start, TWO_PI)
     return TwoNodeTemperature(
         beta=beta, period=period, true_anomaly=nu, time=nu / omega,
@@ -462,9 +362,9 @@ class TwoNodeExtremes:
 def _sweep(loads, betas, effective_area, parameters, steps, powers=None, stage_cache=None):
     _, _, h, x, stages, _, _, _ = _solve(loads, effective_area, parameters, steps, powers, stage_cache)
     period = loads[0].period
-    lows, highs = _cubic_extremes(_cubic_coefficients(x, stages))            # (B, 2)
+    lows, highs = _cubic_extremes(cubic_coefficients(x, stages))            # (B, 2)
     lows, highs = lows.T, highs.T
-    mean = _radau_mean(h, stages[..., 1], period)
+    mean = radau_mean(h, stages[..., 1], period)
     return TwoNodeExtremes(beta=np.array(betas, dtype=float), shell_t_min=lows[0], shell_t_max=highs[0],
                            component_t_min=lows[1], component_t_max=highs[1], component_mean=mean)
 
