@@ -355,7 +355,7 @@ class NetworkTemperature:
     the orbit mean each node dissipates; ``mean_emitted`` W, the orbit mean of what the
     faces radiate; ``mean_absorbed`` W, the orbit mean of the loads and the power as the
 collocation integrates them (the two agree to Newton's tolerance in the periodic state,
-and with q0 + Σ power to the quadrature's accuracy, about 1e-9 of the load); ``stiffness`` the step
+and with q0 + Σ power to the quadrature's accuracy, 1e-9 of the load or better); ``stiffness`` the step
     over the fastest time constant of the couplings (above :data:`STIFFNESS_LIMIT` the
     network is stiff, which Radau IIA is built for)."""
 
