@@ -71,7 +71,7 @@ from .constants import TWO_PI
 from .environment import PAPER, check_environment
 from .orbit import CircularOrbit, check_radius, check_single_beta
 from .orbit_load import ALBEDO_SAMPLES, load_geometry
-from .power import evaluate_callable_power
+from .power import power_at, power_mean
 from .spacecraft import FACE_NAMES, check_spacecraft, face_name
 
 __all__ = ["Node", "ThermalNetwork", "NetworkTemperature", "network_periodic", "network_transient",
@@ -426,18 +426,6 @@ def _prepare(network, spacecraft, radius, beta, environment, attitude):
             lap_r)
 
 
-def _power_at(power, nu):
-    if callable(power):
-        return evaluate_callable_power(power, nu)
-    return np.full(np.shape(nu), float(power))
-
-
-def _power_mean(power):
-    if callable(power):
-        return float(np.mean(evaluate_callable_power(power, np.arange(2048) * (TWO_PI / 2048))))
-    return float(power)
-
-
 def _breakpoints(loads):
     points = np.unique(np.concatenate([load.breakpoints for load in loads if load is not None]))
     return points
@@ -457,7 +445,7 @@ def network_periodic(network, spacecraft, radius, beta, *, steps=PERIODIC_STEPS,
     orbit = CircularOrbit(radius)
     omega, period = orbit.mean_motion, orbit.period
     q0_nodes = np.array([0.0 if load is None else load.mean for load in loads])
-    p0 = np.array([_power_mean(p) for p in powers])
+    p0 = np.array([power_mean(p) for p in powers])
     t0 = ((q0_nodes.sum() + p0.sum()) / emission.sum()) ** 0.25                      # Eq 28, all faces
     # At least 8 steps per radiative time constant of each node with faces.
     with np.errstate(divide="ignore"):
@@ -475,14 +463,14 @@ def network_periodic(network, spacecraft, radius, beta, *, steps=PERIODIC_STEPS,
     for i, (load, power) in enumerate(zip(loads, powers)):
         if load is not None:
             q[..., i] = load(nu, load.piece(start + 0.5 * width)[:, None])
-        q[..., i] += _power_at(power, nu)
+        q[..., i] += power_at(power, nu)
     x, stages = radau_collocation(h, q, capacity, emission, lap_g, lap_r, np.full(n, t0))
     coefficients = cubic_coefficients(x, stages)
     lows, highs = cubic_extremes(np.moveaxis(coefficients, -1, -3))
     means = radau_mean(h, np.moveaxis(stages, -1, 0), period)
     emitted = float(np.sum(emission * radau_mean(h, np.moveaxis(stages, -1, 0) ** 4, period)))
     absorbed = float(np.sum(radau_mean(h, np.moveaxis(q, -1, 0), period)))
-    power_means = radau_mean(h, np.moveaxis(np.stack([_power_at(p, nu) for p in powers], axis=-1), -1, 0), period)
+    power_means = radau_mean(h, np.moveaxis(np.stack([power_at(p, nu) for p in powers], axis=-1), -1, 0), period)
     # The fastest coupling: the largest eigenvalue of C⁻¹ (L_G + 4σ L_R T0³ + 4σ εA T0³).
     rates = np.linalg.eigvals((lap_g + 4.0 * t0**3 * (lap_r + np.diag(emission))) / capacity[:, None])
     stiffness = float(np.max(h) * np.max(np.abs(rates)))
@@ -499,9 +487,9 @@ def _single(network, load, power, emission, start, width, piece, h, omega, perio
     from .collocation import hermite_coefficients, hermite_cubic
 
     ends = np.concatenate([start, [TWO_PI]])
-    q_start = load(start, piece) + _power_at(power, start)
-    q_mid = load(start + 0.5 * width, piece) + _power_at(power, start + 0.5 * width)
-    q_end = load(ends[1:], piece) + _power_at(power, ends[1:])
+    q_start = load(start, piece) + power_at(power, start)
+    q_mid = load(start + 0.5 * width, piece) + power_at(power, start + 0.5 * width)
+    q_end = load(ends[1:], piece) + power_at(power, ends[1:])
     capacity = network.heat_capacities
     t, tm, fs, fe = hermite_simpson(h, q_start, q_mid, q_end, np.array(emission[0]), np.array(capacity[0]),
                                     np.array(t0))
@@ -513,8 +501,8 @@ def _single(network, load, power, emission, start, width, piece, h, omega, perio
     simpson = np.sum(h * (t + 4.0 * tm + te)) / 6.0 / period
     absorbed = np.sum(h * (q_start + 4.0 * q_mid + q_end)) / 6.0 / period
     t4 = np.sum(h * (t**4 + 4.0 * tm**4 + te**4)) / 6.0 / period
-    p_mean = np.sum(h * (_power_at(power, start) + 4.0 * _power_at(power, start + 0.5 * width)
-                         + _power_at(power, ends[1:]))) / 6.0 / period
+    p_mean = np.sum(h * (power_at(power, start) + 4.0 * power_at(power, start + 0.5 * width)
+                         + power_at(power, ends[1:]))) / 6.0 / period
     # The rate at the nodes, for temperature_at: the cubic from the nodes and slopes.
     nu_nodes = np.append(start, TWO_PI)
     return NetworkTemperature(
@@ -556,7 +544,7 @@ def network_transient(network, spacecraft, radius, beta, t_end, t_initial, *, en
 
         def rhs(t, temp, mid_nu=mid_nu):
             nu = np.mod(omega * t, TWO_PI)
-            q = np.array([(0.0 if load is None else float(load(nu, load.piece(mid_nu)))) + float(_power_at(p, nu))
+            q = np.array([(0.0 if load is None else float(load(nu, load.piece(mid_nu)))) + float(power_at(p, nu))
                           for load, p in zip(loads, powers)])
             return network_rates(temp, q, capacity, emission, lap_g, lap_r)
 

@@ -55,11 +55,12 @@ from .constants import TWO_PI
 from .environment import PAPER, check_environment
 from .fluxes import load_factors
 from .orbit import check_betas, check_radius, check_single_beta
-from .orbit_load import ALBEDO_SAMPLES, load_geometry
+from .orbit_load import ALBEDO_SAMPLES, OrbitHeatLoad, load_geometry
 from .spacecraft import check_spacecraft
 
 __all__ = ["HARVESTED", "HARVESTED_MEAN", "harvested_power", "orbit_harvested_power", "orbit_mean_harvested_power",
            "internal_power_budget", "InternalPower", "check_internal_power", "evaluate_callable_power",
+           "power_at", "power_mean",
            "combined_load", "power_as_load", "constant_load", "orbit_mean_load_and_power",
            "load_with_internal_power", "sweep_mean_power", "step_internal_power", "collocated_mean_power"]
 
@@ -170,6 +171,29 @@ def evaluate_callable_power(power, true_anomaly):
     if np.any(values < 0.0):
         raise ValueError("internal_power(true_anomaly) must be ≥ 0 W everywhere")
     return np.broadcast_to(values, nu.shape)
+
+
+def power_at(power, true_anomaly, piece=None):
+    """One internal power at the anomalies ``true_anomaly`` (rad), W, of their shape: a
+    number (constant), an :class:`~cubesat_thermal.orbit_load.OrbitHeatLoad` (one-sided
+    at a breakpoint by ``piece``, as a load is) or a callable P(ν)
+    (:func:`evaluate_callable_power`)."""
+    nu = np.asarray(true_anomaly, dtype=float)
+    if isinstance(power, OrbitHeatLoad):
+        return power(nu, piece)
+    if callable(power):
+        return evaluate_callable_power(power, nu)
+    return np.full(nu.shape, float(power))
+
+
+def power_mean(power):
+    """The orbit mean of one internal power (as for :func:`power_at`), W: a load's exact
+    mean, a callable's over 2048 uniform anomalies."""
+    if isinstance(power, OrbitHeatLoad):
+        return power.mean
+    if callable(power):
+        return float(np.mean(evaluate_callable_power(power, np.arange(2048) * (TWO_PI / 2048))))
+    return float(power)
 
 
 def combined_load(load, extra):

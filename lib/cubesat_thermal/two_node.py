@@ -80,7 +80,7 @@ from .environment import PAPER, check_environment
 from .network import RADAU_NODES, cubic_coefficients, radau_collocation, radau_mean
 from .orbit import CircularOrbit, check_betas, check_radius, check_single_beta
 from .orbit_load import ALBEDO_SAMPLES, OrbitHeatLoad, load_geometry
-from .power import HARVESTED, HARVESTED_MEAN, check_internal_power, evaluate_callable_power
+from .power import HARVESTED, HARVESTED_MEAN, check_internal_power, power_at, power_mean
 from .seasons import beta_angle, beta_grid, bracketing_grid, check_days, check_grid_step, sweep_at_beta
 from .spacecraft import Spacecraft, check_spacecraft
 from .thermal import equilibrium_temperature
@@ -143,12 +143,7 @@ def _stage_arrays(loads, steps, powers=None):
         s, w, piece = step_grid(load.breakpoints, steps)
         nu = s[:, None] + w[:, None] * RADAU_NODES                      # (n, 3)
         q.append(load(nu, piece[:, None]))
-        if isinstance(power, OrbitHeatLoad):
-            p.append(power(nu, piece[:, None]))
-        elif callable(power):
-            p.append(evaluate_callable_power(power, nu))
-        else:
-            p.append(np.full(nu.shape, float(power)))
+        p.append(power_at(power, nu, piece[:, None]))
         start.append(s)
         width.append(w)
     return np.array(start), np.array(width), np.array(q), np.array(p)
@@ -179,7 +174,7 @@ def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=No
     sa = k.STEFAN_BOLTZMANN * effective_area
     sr = k.STEFAN_BOLTZMANN * r
     q0 = np.array([load.mean for load in loads])
-    p0 = np.array([_power_mean(power) for power in powers]) if powers is not None else np.zeros_like(q0)
+    p0 = np.array([power_mean(power) for power in powers]) if powers is not None else np.zeros_like(q0)
     t0 = equilibrium_temperature(q0 + p0, effective_area)
     orbit = CircularOrbit(loads[0].radius)
     omega, period = orbit.mean_motion, orbit.period
@@ -198,15 +193,6 @@ def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=No
         p0 = radau_mean(h, p, period)
         t0 = equilibrium_temperature(q0 + p0, effective_area)
     return start, width, h, x, stages, q0, t0, p0
-
-
-def _power_mean(power):
-    """Orbit mean of one internal power (see :func:`_stage_arrays`), W, for T0's guess."""
-    if isinstance(power, OrbitHeatLoad):
-        return power.mean
-    if callable(power):
-        return float(np.mean(evaluate_callable_power(power, np.arange(2048) * (TWO_PI / 2048))))
-    return float(power)
 
 
 def _internal_powers(internal_power, geometries, spacecraft, allow_callable):
