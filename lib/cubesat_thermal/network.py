@@ -59,6 +59,8 @@ from .collocation import (
     PERIODIC_STEPS,
     check_steps,
     cubic_extremes,
+    hermite_coefficients,
+    hermite_cubic,
     hermite_simpson,
     locate_step,
     newton_converged,
@@ -397,38 +399,34 @@ and with q0 + Σ power to the quadrature's accuracy, 1e-9 of the load or better)
 
 
 def _node_loads(network, spacecraft, radius, beta, environment, attitude):
-    """Each node's external load as an OrbitHeatLoad (None for a node with no face), and
-    σ(εA) of each node, W/K⁴."""
+    """Each node's external load as an OrbitHeatLoad (None for a node with no face),
+    σ(εA) of each node, W/K⁴, and the loads' common breakpoints (rad): every node's load
+    comes from the one geometry of the spacecraft's faces."""
     geometry = load_geometry(spacecraft, radius, beta, ALBEDO_SAMPLES, environment, attitude)
     masks = network.face_masks(spacecraft)
-    loads = []
-    for mask in masks:
-        if mask.any():
-            area = float(np.sum(mask * spacecraft.areas * spacecraft.emissivity))
-            loads.append(geometry.load_for(mask * spacecraft.absorptivity, mask * spacecraft.emissivity, area))
-        else:
-            loads.append(None)
-    emission = k.STEFAN_BOLTZMANN * (masks * spacecraft.areas * spacecraft.emissivity).sum(axis=1)
-    return loads, emission
+    emitting = masks * spacecraft.areas * spacecraft.emissivity                       # (N, 6), m²
+    loads = [geometry.load_for(mask * spacecraft.absorptivity, mask * spacecraft.emissivity, float(area.sum()))
+             if mask.any() else None for mask, area in zip(masks, emitting)]
+    return loads, k.STEFAN_BOLTZMANN * emitting.sum(axis=1), geometry.breakpoints
+
+
+def coupling_matrices(network):
+    """C (N,) J/K, L_G (N, N) W/K and σ L_R (N, N) W/K⁴ of ``network``: the arrays of
+    :func:`network_rates` that do not depend on the spacecraft."""
+    return (network.heat_capacities, _laplacian(network.conductance_matrix),
+            k.STEFAN_BOLTZMANN * _laplacian(network.radiative_matrix))
 
 
 def _prepare(network, spacecraft, radius, beta, environment, attitude):
     """The inputs checked once, at the public edge, and the network's arrays: radius,
-    β, each node's load and power, C, σ(εA), L_G and σ L_R."""
+    β, each node's load and power, the loads' breakpoints, σ(εA), C, L_G and σ L_R."""
     if not isinstance(network, ThermalNetwork):
         raise ValueError(f"network must be a ThermalNetwork, got {type(network).__name__}")
     check_spacecraft(spacecraft)
     radius, beta = check_radius(radius), check_single_beta(beta)
-    loads, emission = _node_loads(network, spacecraft, radius, beta, check_environment(environment), attitude)
-    lap_g = _laplacian(network.conductance_matrix)
-    lap_r = k.STEFAN_BOLTZMANN * _laplacian(network.radiative_matrix)
-    return (radius, beta, loads, [n.power for n in network.nodes], network.heat_capacities, emission, lap_g,
-            lap_r)
-
-
-def _breakpoints(loads):
-    points = np.unique(np.concatenate([load.breakpoints for load in loads if load is not None]))
-    return points
+    loads, emission, breakpoints = _node_loads(network, spacecraft, radius, beta, check_environment(environment),
+                                               attitude)
+    return (radius, beta, loads, [n.power for n in network.nodes], breakpoints, emission) + coupling_matrices(network)
 
 
 def network_periodic(network, spacecraft, radius, beta, *, steps=PERIODIC_STEPS, environment=PAPER,
@@ -440,7 +438,7 @@ def network_periodic(network, spacecraft, radius, beta, *, steps=PERIODIC_STEPS,
     orbit at least (more if a node's radiative time constant needs them). Returns a
     :class:`NetworkTemperature` (K, s, W)."""
     steps = check_steps(steps)
-    radius, beta, loads, powers, capacity, emission, lap_g, lap_r = _prepare(
+    radius, beta, loads, powers, breakpoints, emission, capacity, lap_g, lap_r = _prepare(
         network, spacecraft, radius, beta, environment, attitude)
     orbit = CircularOrbit(radius)
     omega, period = orbit.mean_motion, orbit.period
@@ -448,29 +446,25 @@ def network_periodic(network, spacecraft, radius, beta, *, steps=PERIODIC_STEPS,
     p0 = np.array([power_mean(p) for p in powers])
     t0 = ((q0_nodes.sum() + p0.sum()) / emission.sum()) ** 0.25                      # Eq 28, all faces
     # At least 8 steps per radiative time constant of each node with faces.
-    with np.errstate(divide="ignore"):
-        taus = capacity / (4.0 * (emission + np.diag(lap_r)) * t0**3)
-    tau = float(np.min(taus[emission > 0]))
+    faced = emission > 0
+    tau = float(np.min(capacity[faced] / (4.0 * (emission[faced] + np.diag(lap_r)[faced]) * t0**3)))
     steps = refined_steps(steps, period, tau, f"radius {radius:g} m and the nodes' heat capacities")
-    start, width, piece = step_grid(_breakpoints(loads), steps)
+    start, width, piece = step_grid(breakpoints, steps)
     h = width / omega
     n = len(network.nodes)
     if n == 1:
-        return _single(network, loads[0], powers[0], emission, start, width, piece, h, omega, period, t0, beta,
-                       q0_nodes, p0)
+        return _single(network, loads[0], powers[0], emission[0], start, width, piece, h, omega, period, beta,
+                       t0, q0_nodes)
     nu = start[:, None] + width[:, None] * RADAU_NODES                            # (n, 3)
-    q = np.zeros(nu.shape + (n,))
-    for i, (load, power) in enumerate(zip(loads, powers)):
-        if load is not None:
-            q[..., i] = load(nu, load.piece(start + 0.5 * width)[:, None])
-        q[..., i] += power_at(power, nu)
+    p = np.stack([power_at(power, nu) for power in powers], axis=-1)              # (n, 3, N)
+    q = p + np.stack([np.zeros(nu.shape) if load is None else load(nu, piece[:, None]) for load in loads], axis=-1)
     x, stages = radau_collocation(h, q, capacity, emission, lap_g, lap_r, np.full(n, t0))
     coefficients = cubic_coefficients(x, stages)
     lows, highs = cubic_extremes(np.moveaxis(coefficients, -1, -3))
     means = radau_mean(h, np.moveaxis(stages, -1, 0), period)
     emitted = float(np.sum(emission * radau_mean(h, np.moveaxis(stages, -1, 0) ** 4, period)))
     absorbed = float(np.sum(radau_mean(h, np.moveaxis(q, -1, 0), period)))
-    power_means = radau_mean(h, np.moveaxis(np.stack([power_at(p, nu) for p in powers], axis=-1), -1, 0), period)
+    power_means = radau_mean(h, np.moveaxis(p, -1, 0), period)
     # The fastest coupling: the largest eigenvalue of C⁻¹ (L_G + 4σ L_R T0³ + 4σ εA T0³).
     rates = np.linalg.eigvals((lap_g + 4.0 * t0**3 * (lap_r + np.diag(emission))) / capacity[:, None])
     stiffness = float(np.max(h) * np.max(np.abs(rates)))
@@ -482,34 +476,31 @@ def network_periodic(network, spacecraft, radius, beta, *, steps=PERIODIC_STEPS,
         mean_absorbed=absorbed, stiffness=stiffness, coefficients=coefficients)
 
 
-def _single(network, load, power, emission, start, width, piece, h, omega, period, t0, beta, q0_nodes, p0):
-    """One node: the single node's Hermite–Simpson collocation."""
-    from .collocation import hermite_coefficients, hermite_cubic
+def _single(network, load, power, emission, start, width, piece, h, omega, period, beta, t0, q0_nodes):
+    """One node: the single node's Hermite–Simpson collocation (``emission`` σ(εA),
+    W/K⁴), with the periodic state's means by the collocation's own Simpson rule."""
+    nu = np.stack([start, start + 0.5 * width, np.append(start[1:], TWO_PI)])     # step starts, middles, ends
+    p = power_at(power, nu)
+    q = load(nu, piece) + p
 
-    ends = np.concatenate([start, [TWO_PI]])
-    q_start = load(start, piece) + power_at(power, start)
-    q_mid = load(start + 0.5 * width, piece) + power_at(power, start + 0.5 * width)
-    q_end = load(ends[1:], piece) + power_at(power, ends[1:])
-    capacity = network.heat_capacities
-    t, tm, fs, fe = hermite_simpson(h, q_start, q_mid, q_end, np.array(emission[0]), np.array(capacity[0]),
+    def simpson(values):
+        return float(np.sum(h * (values[0] + 4.0 * values[1] + values[2])) / 6.0 / period)
+
+    t, tm, fs, fe = hermite_simpson(h, q[0], q[1], q[2], np.array(emission), np.array(network.heat_capacities[0]),
                                     np.array(t0))
     te = periodic_next(t)
     coefficients = hermite_coefficients(t, te, fs, fe, h)[:, :, None]              # (n, 4, 1)
     low, high = cubic_extremes(coefficients[..., 0],
                                lambda s: hermite_cubic(t[:, None], te[:, None], fs[:, None], fe[:, None],
                                                        h[:, None], s))
-    simpson = np.sum(h * (t + 4.0 * tm + te)) / 6.0 / period
-    absorbed = np.sum(h * (q_start + 4.0 * q_mid + q_end)) / 6.0 / period
-    t4 = np.sum(h * (t**4 + 4.0 * tm**4 + te**4)) / 6.0 / period
-    p_mean = np.sum(h * (power_at(power, start) + 4.0 * power_at(power, start + 0.5 * width)
-                         + power_at(power, ends[1:]))) / 6.0 / period
-    # The rate at the nodes, for temperature_at: the cubic from the nodes and slopes.
+    temps = np.stack([t, tm, te])
     nu_nodes = np.append(start, TWO_PI)
     return NetworkTemperature(
         names=network.names, beta=beta, period=period, true_anomaly=nu_nodes, time=nu_nodes / omega,
         temperature=np.append(t, t[0])[:, None], t_min=np.array([low]), t_max=np.array([high]),
-        mean=np.array([simpson]), q0=float(q0_nodes.sum()), node_q0=q0_nodes, power=np.array([p_mean]),
-        mean_emitted=float(emission[0] * t4), mean_absorbed=float(absorbed), stiffness=0.0, coefficients=coefficients)
+        mean=np.array([simpson(temps)]), q0=float(q0_nodes.sum()), node_q0=q0_nodes, power=np.array([simpson(p)]),
+        mean_emitted=emission * simpson(temps**4), mean_absorbed=simpson(q), stiffness=0.0,
+        coefficients=coefficients)
 
 
 # ------------------------------------------------------------------ in time
@@ -520,7 +511,7 @@ def network_transient(network, spacecraft, radius, beta, t_end, t_initial, *, en
     one per node) at t = 0 (ν = 0) to ``t_end`` (s), by scipy's stiff Radau integrator
     piece by piece between the loads' breakpoints (where a load jumps). Returns the times
     (s) and the temperatures (times, N), K, at the integrator's own steps."""
-    radius, beta, loads, powers, capacity, emission, lap_g, lap_r = _prepare(
+    radius, beta, loads, powers, breakpoints, emission, capacity, lap_g, lap_r = _prepare(
         network, spacecraft, radius, beta, environment, attitude)
     orbit = CircularOrbit(radius)
     t_end = scalar("t_end", t_end, 0.0, 1000 * orbit.period, low_open=True, unit="s (up to 1000 orbits)")
@@ -531,7 +522,7 @@ def network_transient(network, spacecraft, radius, beta, t_end, t_initial, *, en
     for value in start:
         scalar("t_initial", value, 0.0, np.inf, low_open=True, high_open=True, unit="K")
     omega, period = orbit.mean_motion, orbit.period
-    edges = _breakpoints(loads) / omega
+    edges = breakpoints / omega
     cuts = np.unique(np.concatenate([(np.arange(int(t_end // period) + 1)[:, None] * period + edges).ravel(),
                                      [t_end]]))
     cuts = cuts[(cuts >= 0.0) & (cuts <= t_end)]

@@ -77,7 +77,14 @@ from .collocation import (
 )
 from .constants import TWO_PI
 from .environment import PAPER, check_environment
-from .network import RADAU_NODES, cubic_coefficients, radau_collocation, radau_mean
+from .network import (
+    RADAU_NODES,
+    coupling_matrices,
+    cubic_coefficients,
+    radau_collocation,
+    radau_mean,
+    shell_and_components,
+)
 from .orbit import CircularOrbit, check_betas, check_radius, check_single_beta
 from .orbit_load import ALBEDO_SAMPLES, OrbitHeatLoad, load_geometry
 from .power import HARVESTED, HARVESTED_MEAN, check_internal_power, power_at, power_mean
@@ -155,14 +162,6 @@ def _cubic_extremes(coefficients):
     return cubic_extremes(np.moveaxis(coefficients, -1, -3))
 
 
-def _network_matrices(parameters, effective_area):
-    """C, σ(εA), L_G and σ L_R of the shell (every face) and the components (none)."""
-    c_s, c_c, g, r = parameters
-    coupling = np.array([[0.0, 1.0], [1.0, 0.0]])
-    return (np.array([c_s, c_c]), k.STEFAN_BOLTZMANN * np.array([effective_area, 0.0]),
-            g * (np.eye(2) - coupling), k.STEFAN_BOLTZMANN * r * (np.eye(2) - coupling))
-
-
 def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=None):
     """Collocate every load (one per β) at once, with the components dissipating
     ``powers`` (see :func:`_stage_arrays`); ``stage_cache`` (a dict, or None) keeps the
@@ -188,7 +187,8 @@ def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=No
             stage_cache[steps] = _stage_arrays(loads, steps, powers)
         start, width, q, p = stage_cache[steps]
     h = width / omega
-    x, stages = radau_collocation(h, np.stack([q, p], axis=-1), *_network_matrices(parameters, effective_area), t0)
+    capacity, lap_g, lap_r = coupling_matrices(shell_and_components(*parameters))
+    x, stages = radau_collocation(h, np.stack([q, p], axis=-1), capacity, np.array([sa, 0.0]), lap_g, lap_r, t0)
     if powers is not None:                   # the mean the collocation integrates
         p0 = radau_mean(h, p, period)
         t0 = equilibrium_temperature(q0 + p0, effective_area)
