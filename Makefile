@@ -83,7 +83,7 @@ test: $(STAMP)
 test-portable: $(STAMP)
 	@groups="$$($(PY) -c 'from numpy._core import _multiarray_umath as m; print(" ".join(m.__cpu_dispatch__))')"; \
 	echo "NPY_DISABLE_CPU_FEATURES=\"$$groups\""; \
-	NPY_DISABLE_CPU_FEATURES="$$groups" $(PY) -c 'import sys, numpy as np; \
+	NPY_DISABLE_CPU_FEATURES="$$groups" $(PY) -c 'import sys; \
 	  from numpy._core import _multiarray_umath as m; \
 	  on = [f for f in m.__cpu_dispatch__ if m.__cpu_features__.get(f)]; \
 	  print("SIMD groups in use above the baseline", m.__cpu_baseline__, ":", on or "none"); \
