@@ -394,3 +394,64 @@ def test_the_albedo_of_many_anomalies_is_kept_and_stays_right():
         again[0] += 1.0                                    # a copy: changing it changes nothing kept
         np.testing.assert_array_equal(load.albedo(nu), first)
     assert len(orbit_load._KEPT_ALBEDO) == 4
+
+
+SKIES = [Environment.paper(), Environment.hot(), Environment.paper_beta_corrected(),
+         *ct.design_environments(np.radians(98.0), 1800.0).values()]
+
+
+@pytest.mark.parametrize("attitude", ["nadir", "sun", "tumbling"])
+def test_a_sky_scales_the_unit_sky_geometry_as_if_built_in_that_sky(attitude):
+    """Every kept geometry is the unit-sky one scaled by I_s, γ(β) I_s and I_E; built
+    directly in each sky (the albedo taken at β) it is the same to rounding."""
+    from cubesat_thermal.attitude import resolve_attitude
+    from cubesat_thermal.orbit_load import _geometry, clear_geometry_cache
+
+    craft = cubesat(units=(1, 2, 3), cells={"top": 0.6})
+    clear_geometry_cache()
+    for sky in SKIES:
+        for beta in (0.0, 0.5, -1.2):
+            kept = load_geometry(craft, R, beta, environment=sky, attitude=attitude)
+            direct = _geometry(craft.areas.copy(), craft.normals.copy(), resolve_attitude(attitude, craft, beta), R,
+                               beta, 65, sky.at_beta(beta))
+            for name in ("breakpoints", "solar", "albedo_cosine", "albedo_sine", "earth_ir", "earth_ir_cosine",
+                         "earth_ir_sine"):
+                a, b = getattr(kept, name), getattr(direct, name)
+                if b is None:
+                    assert a is None
+                else:
+                    np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-10, err_msg=name)     # W per unit α, ε
+
+
+@pytest.mark.parametrize("attitude", ["nadir", "sun", "tumbling"])
+def test_geometries_of_a_sweep_are_the_single_ones_and_their_loads_the_orbit_loads(attitude):
+    """load_geometries (built together) gives load_geometry's arrays at each β, and
+    sweep_step_loads / sweep_means give each finish's OrbitHeatLoad at the steps' nodes
+    and its Q0 (evaluated independently: the albedo series summed term by term, the
+    solar part by solar_mean)."""
+    from cubesat_thermal.collocation import step_grid
+    from cubesat_thermal.orbit_load import clear_geometry_cache, load_geometries, sweep_means, sweep_step_loads
+
+    crafts = [libertad2(), libertad2(eps_u=0.6, alpha_u=0.2)]
+    betas = np.radians([-70.0, 0.0, 18.5, 55.0, 63.0, 80.0])
+    sky = Environment.paper_beta_corrected()
+    clear_geometry_cache()
+    together = load_geometries(crafts[0], R, betas, environment=sky, attitude=attitude)
+    clear_geometry_cache()
+    alone = [load_geometry(crafts[0], R, b, environment=sky, attitude=attitude) for b in betas]
+    for a, b in zip(together, alone, strict=True):
+        for name in ("breakpoints", "solar", "albedo_cosine", "albedo_sine", "earth_ir"):
+            np.testing.assert_allclose(getattr(a, name), getattr(b, name), rtol=1e-13, atol=1e-13)
+    alpha = np.array([c.absorptivity for c in crafts])
+    eps = np.array([c.emissivity for c in crafts])
+    grids = [step_grid(g.breakpoints, 96) for g in together]
+    steps = sweep_step_loads(together, alpha, eps, grids)                          # (S, B, n, 3)
+    means = sweep_means(together, alpha, eps)
+    assert steps.shape == (2, len(betas), 96, 3)
+    for j, (g, (start, width, piece)) in enumerate(zip(together, grids, strict=True)):
+        at = start[:, None] + np.array([0.0, 0.5, 1.0]) * width[:, None]
+        for s, craft in enumerate(crafts):
+            load = g.load(craft)
+            expected = load(at, piece=np.broadcast_to(piece[:, None], at.shape))
+            np.testing.assert_allclose(steps[s, j], expected, rtol=1e-12, atol=1e-10)
+            assert means[s, j] == pytest.approx(load.mean, rel=1e-13)

@@ -29,7 +29,7 @@ from .orbit import check_radius, check_single_beta, in_eclipse, sun_direction_lo
 from .spacecraft import check_spacecraft
 from .viewfactors import albedo_view_factor, earth_ir_view_factor
 
-__all__ = ["HeatLoads", "LoadFactors", "heat_loads", "load_factors", "orientation_factors"]
+__all__ = ["HeatLoads", "LoadFactors", "heat_loads", "load_factors", "orbit_frame_factors", "orientation_factors"]
 
 
 @dataclass(frozen=True)
@@ -105,12 +105,7 @@ def orientation_factors(areas, orientation, radius, beta, nu, environment):
         albedo = np.outer(sphere_albedo_view_factor(sun[:, 2], radius), areas * environment.albedo * irradiance)
         earth_ir = areas * environment.earth_ir * sphere_earth_ir_view_factor(radius)
     elif orientation.frame == "orbit":
-        normals = orientation.normals
-        solar = areas * irradiance * np.clip(sun @ normals.T, 0.0, None) * lit[:, None]
-        albedo = areas * environment.albedo * irradiance * albedo_view_factor(normals[None, :, :], sun[:, None, :],
-                                                                              radius)
-        tilt = np.arccos(np.clip(-normals[:, 2], -1.0, 1.0))
-        earth_ir = areas * environment.earth_ir * earth_ir_view_factor(tilt, radius)
+        return orbit_frame_factors(areas, orientation.normals, radius, [beta], nu, environment)[0]
     else:
         normals = orientation.normals_at(nu)                                   # (n, 6, 3)
         solar = areas * irradiance * np.clip(np.einsum("nfc,nc->nf", normals, sun), 0.0, None) * lit[:, None]
@@ -118,6 +113,22 @@ def orientation_factors(areas, orientation, radius, beta, nu, environment):
         tilt = np.arccos(np.clip(-normals[..., 2], -1.0, 1.0))
         return LoadFactors(nu, solar, albedo, areas * environment.earth_ir * earth_ir_view_factor(tilt, radius))
     return LoadFactors(nu, solar, albedo, np.broadcast_to(earth_ir, solar.shape).copy())
+
+
+def orbit_frame_factors(areas, normals, radius, betas, nu, environment):
+    """:func:`orientation_factors` of faces of ``areas`` (6,) m² fixed in the orbit frame
+    with outward ``normals`` (6, 3) (local frame), at every β of ``betas`` (rad, checked
+    floats) on the same anomalies ``nu`` (rad, 1-D): a list of :class:`LoadFactors`, one
+    per β, from one evaluation of the view factors over every (β, ν)."""
+    irradiance = environment.solar_irradiance
+    sun = np.stack([sun_direction_local(b, nu) for b in betas])                # (B, n, 3)
+    lit = np.stack([~in_eclipse(b, nu, radius) for b in betas])                # (B, n)
+    solar = areas * irradiance * np.clip(sun @ normals.T, 0.0, None) * lit[..., None]
+    albedo = areas * environment.albedo * irradiance * albedo_view_factor(normals, sun[..., None, :], radius)
+    tilt = np.arccos(np.clip(-normals[:, 2], -1.0, 1.0))
+    earth_ir = areas * environment.earth_ir * earth_ir_view_factor(tilt, radius)
+    return [LoadFactors(nu, s, a, np.broadcast_to(earth_ir, s.shape).copy())
+            for s, a in zip(solar, albedo, strict=True)]
 
 
 def heat_loads(spacecraft, radius, beta, true_anomaly, environment=PAPER, attitude="nadir"):

@@ -53,15 +53,24 @@ import numpy as np
 from ._validation import scalar
 from .attitude import face_normals_local, resolve_attitude
 from .constants import TWO_PI
-from .environment import PAPER, check_environment
-from .fluxes import orientation_factors
+from .environment import PAPER, Environment, valid_environment
+from .fluxes import orbit_frame_factors, orientation_factors
 from .fourier import trigonometric_interpolant
-from .orbit import CircularOrbit, check_radius, check_single_beta, eclipse_half_arc, in_eclipse, sun_direction_local
+from .orbit import (
+    CircularOrbit,
+    check_betas,
+    check_radius,
+    check_single_beta,
+    eclipse_half_arc,
+    in_eclipse,
+    sun_direction_local,
+)
 from .spacecraft import FACE_NAMES, check_spacecraft
 
 __all__ = ["ALBEDO_SAMPLES", "GEOMETRY_CACHE_SIZE", "LoadGeometry", "clear_geometry_cache", "OrbitHeatLoad",
            "check_albedo_samples", "load_breakpoints",
-           "load_geometry", "orbit_heat_load", "solar_mean"]
+           "load_geometries", "load_geometry", "orbit_heat_load", "solar_mean", "sweep_means",
+           "sweep_step_loads", "UNIT_SKY"]
 
 #: Uniform anomalies at which the albedo load is sampled for its trigonometric
 #: interpolant (odd, so the interpolant has no Nyquist term), for every solver.
@@ -71,6 +80,11 @@ ALBEDO_SAMPLES = 65
 GEOMETRY_CACHE_SIZE = 1024
 
 _GEOMETRIES = OrderedDict()
+_UNIT_GEOMETRIES = OrderedDict()
+
+#: The sky of unit intensities (I_s = 1 W/m², γ = 1, I_E = 1 W/m²) whose geometry every
+#: environment scales: each load is linear in its own intensity (Eqs 5, 6, 12, 21).
+UNIT_SKY = Environment(1.0, 1.0, 1.0, label="unit sky")
 
 _MERGE = 1e-12          # breakpoints closer than this (rad) are one
 
@@ -290,6 +304,17 @@ class LoadGeometry:
                              "(only the surface optics may differ)")
         return spacecraft
 
+    def scaled(self, solar_irradiance, albedo, earth_ir):
+        """This geometry, built under :data:`UNIT_SKY`, in the sky of ``solar_irradiance``
+        I_s (W/m²), ``albedo`` γ and ``earth_ir`` I_E (W/m²): the solar factors times I_s,
+        the albedo factors times γ I_s, the Earth-IR factors times I_E."""
+        reflected = albedo * solar_irradiance
+        turning = {} if self.earth_ir_cosine is None else {
+            "earth_ir_cosine": self.earth_ir_cosine * earth_ir, "earth_ir_sine": self.earth_ir_sine * earth_ir}
+        return LoadGeometry(self.radius, self.beta, self.areas, self.normals, self.breakpoints,
+                            self.solar * solar_irradiance, self.albedo_cosine * reflected,
+                            self.albedo_sine * reflected, self.earth_ir * earth_ir, **turning)
+
     def load(self, spacecraft):
         """The :class:`OrbitHeatLoad` (W) of ``spacecraft``'s surface optics under this
         geometry (Eq 3)."""
@@ -316,36 +341,90 @@ class LoadGeometry:
 
     def mean(self, alpha, eps):
         """Q0 (Eq 29), W, for several surface finishes at once: ``alpha``, ``eps`` (S, 6)
-        give shape (S,); as :attr:`OrbitHeatLoad.mean`."""
-        solar = np.einsum("sf,jfc->sjc", alpha, self.solar)                             # (S, J, 3)
-        return solar_mean(solar, self.breakpoints) + (alpha @ self.albedo_cosine)[:, 0] + eps @ self.earth_ir
+        give shape (S,); as :attr:`OrbitHeatLoad.mean` (:func:`sweep_means` of this
+        geometry alone)."""
+        return sweep_means([self], alpha, eps)[:, 0]
 
     def step_loads(self, alpha, eps, start, width, piece):
         """Q_tot at the start, middle and end of every step, W, shape (S, n, 3), for the
         surface finishes ``alpha``, ``eps`` (S, 6) and the steps of
         :func:`~cubesat_thermal.collocation.step_grid` (``start``, ``width`` rad and
-        ``piece``, (n,)). The solar load is one-sided: each step uses its own piece's
-        coefficients."""
-        solar = np.einsum("sf,jfc->sjc", alpha, self.solar)                            # (S, J, 3)
-        alb_cos, alb_sin = alpha @ self.albedo_cosine, alpha @ self.albedo_sine           # (S, K + 1)
-        ir = eps @ self.earth_ir                                                       # (S,)
-        # Nodes and midpoints: the albedo is continuous, so each anomaly is evaluated once,
-        # and e^{ikν} comes from powers of e^{iν}. (Real matrix products only: a complex
-        # one goes multi-threaded in OpenBLAS at these sizes, which stalls on a busy machine.)
-        n_steps = len(start)
-        nodes = np.empty(2 * n_steps + 1)
-        nodes[0:-1:2], nodes[1::2], nodes[-1] = start, start + 0.5 * width, TWO_PI
-        powers = np.empty((len(nodes), alb_cos.shape[1]), dtype=complex)
-        powers[:, 0] = 1.0
-        powers[:, 1:] = np.exp(1j * nodes)[:, None]
-        np.cumprod(powers, axis=1, out=powers)
-        albedo = powers.real @ alb_cos.T + powers.imag @ alb_sin.T                     # (2n + 1, S)
-        if self.earth_ir_cosine is not None:                   # Earth IR of faces turning (attitude)
-            albedo = albedo + powers.real @ (eps @ self.earth_ir_cosine).T + powers.imag @ (eps @ self.earth_ir_sine).T
-        index = 2 * np.arange(n_steps)[:, None] + np.arange(3)                         # (n, 3)
-        c = solar[:, piece]                                                            # (S, n, 3)
-        return (c[:, :, None, 0] + c[:, :, None, 1] * np.cos(nodes[index]) + c[:, :, None, 2] * np.sin(nodes[index])
-                + albedo[index].transpose(2, 0, 1) + ir[:, None, None])
+        ``piece``, (n,)): :func:`sweep_step_loads` of this geometry alone."""
+        return sweep_step_loads([self], alpha, eps, [(start, width, piece)])[:, 0]
+
+
+def sweep_means(geometries, alpha, eps):
+    """Q0 (Eq 29), W, shape (S, B), of the surface finishes ``alpha``, ``eps`` (S, 6)
+    under each of the B ``geometries`` (alike in faces and albedo samples), all at once:
+    the solar part integrated piece by piece in closed form (:func:`solar_mean`; the
+    pieces of every β padded to the most, with empty ones at 2π), the albedo part the
+    constant term of its interpolant, plus the Earth IR."""
+    counts = [len(g.breakpoints) - 1 for g in geometries]
+    solar = np.zeros((len(geometries), max(counts)) + geometries[0].solar.shape[1:])           # (B, J, 6, 3)
+    points = np.full((len(geometries), max(counts) + 1), TWO_PI)
+    for g, count, coefficients, edges in zip(geometries, counts, solar, points):
+        coefficients[:count], edges[:count + 1] = g.solar, g.breakpoints
+    a, b = points[:, :-1], points[:, 1:]
+    weights = np.stack([b - a, np.sin(b) - np.sin(a), np.cos(a) - np.cos(b)], axis=-1) / TWO_PI  # (B, J, 3)
+    solar_part = np.einsum("sf,bjfc,bjc->sb", alpha, solar, weights)
+    albedo = alpha @ np.array([g.albedo_cosine[:, 0] for g in geometries]).T
+    return solar_part + albedo + eps @ np.array([g.earth_ir for g in geometries]).T
+
+
+def _powers(nodes, count):
+    """e^{ikν} for k = 0 … count − 1 at the anomalies ``nodes`` (..., m), as powers of
+    e^{iν}: shape (..., m, count), read-only. The last few are kept by the anomalies
+    (the design skies of a year share their steps)."""
+    key = (nodes.shape, count, nodes.tobytes())
+    kept = _KEPT_POWERS.get(key)
+    if kept is not None:
+        return kept
+    powers = np.empty(nodes.shape + (count,), dtype=complex)
+    powers[..., 0] = 1.0
+    powers[..., 1:] = np.exp(1j * nodes)[..., None]
+    np.cumprod(powers, axis=-1, out=powers)
+    powers.flags.writeable = False
+    if len(_KEPT_POWERS) >= 8:
+        del _KEPT_POWERS[next(iter(_KEPT_POWERS))]
+    _KEPT_POWERS[key] = powers
+    return powers
+
+
+_KEPT_POWERS = {}
+
+
+def sweep_step_loads(geometries, alpha, eps, grids):
+    """Q_tot at the start, middle and end of every step, W, shape (S, B, n, 3), of the
+    surface finishes ``alpha``, ``eps`` (S, 6) under each of the B ``geometries`` (alike
+    in faces and albedo samples), on the steps ``grids`` of each (``(start, width,
+    piece)`` of :func:`~cubesat_thermal.collocation.step_grid`, n steps each), all at
+    once. The solar load is one-sided: each step uses its own piece's coefficients.
+    The albedo is continuous, so each anomaly (nodes and midpoints) is evaluated once,
+    and e^{ikν} comes from powers of e^{iν}. (Real matrix products only: a complex one
+    goes multi-threaded in OpenBLAS at these sizes, which stalls on a busy machine.)"""
+    start = np.array([grid[0] for grid in grids])                                  # (B, n)
+    width = np.array([grid[1] for grid in grids])
+    coefficients = np.stack([g.solar[grid[2]] for g, grid in zip(geometries, grids)])  # (B, n, 6, 3)
+    solar = np.einsum("sf,bnfc->sbnc", alpha, coefficients)                        # (S, B, n, 3)
+    n_beta, n_steps = start.shape
+    nodes = np.empty((n_beta, 2 * n_steps + 1))
+    nodes[:, 0:-1:2], nodes[:, 1::2], nodes[:, -1] = start, start + 0.5 * width, TWO_PI
+    powers = _powers(nodes, geometries[0].albedo_cosine.shape[1])
+
+    def series(cosine, sine, weights):            # Σ_k (a_k cos kν + b_k sin kν), (S, B, 2n + 1)
+        a = np.einsum("sf,bfk->bks", weights, np.stack(cosine))
+        b = np.einsum("sf,bfk->bks", weights, np.stack(sine))
+        return (powers.real @ a + powers.imag @ b).transpose(2, 0, 1)
+
+    varying = series([g.albedo_cosine for g in geometries], [g.albedo_sine for g in geometries], alpha)
+    if geometries[0].earth_ir_cosine is not None:            # Earth IR of faces turning (attitude)
+        varying = varying + series([g.earth_ir_cosine for g in geometries], [g.earth_ir_sine for g in geometries],
+                                   eps)
+    ir = eps @ np.array([g.earth_ir for g in geometries]).T                        # (S, B)
+    index = 2 * np.arange(n_steps)[:, None] + np.arange(3)                         # (n, 3)
+    nu = nodes[:, index]                                                           # (B, n, 3)
+    return (solar[..., 0, None] + solar[..., 1, None] * np.cos(nu) + solar[..., 2, None] * np.sin(nu)
+            + varying[:, :, index] + ir[:, :, None, None])
 
 
 def load_geometry(spacecraft, radius, beta, albedo_samples=ALBEDO_SAMPLES, environment=PAPER, attitude="nadir"):
@@ -360,31 +439,104 @@ def load_geometry(spacecraft, radius, beta, albedo_samples=ALBEDO_SAMPLES, envir
     module docstring)."""
     radius, beta = check_radius(radius), check_single_beta(beta)
     albedo_samples = check_albedo_samples(albedo_samples)
-    environment = check_environment(environment, beta=beta)        # an albedo that follows β, taken at β
+    environment = valid_environment(environment)
     orientation = resolve_attitude(attitude, spacecraft, beta)           # checks the spacecraft too
-    key = (spacecraft.areas.tobytes(), spacecraft.normals.tobytes(), radius, beta, albedo_samples, environment,
-           orientation.key)
+    scales = (environment.solar_irradiance, environment.albedo_at(beta), environment.earth_ir)
+    return _kept_geometry(spacecraft, orientation, radius, beta, albedo_samples, scales)
+
+
+def load_geometries(spacecraft, radius, betas, albedo_samples=ALBEDO_SAMPLES, environment=PAPER, attitude="nadir"):
+    """:func:`load_geometry` at every β of ``betas`` (rad, a 1-D array), as a list: the
+    same geometries, the inputs checked once rather than once per β (a sweep's share of
+    its time when the geometries are kept)."""
+    radius, betas = check_radius(radius), check_betas(betas)
+    albedo_samples = check_albedo_samples(albedo_samples)
+    environment = valid_environment(environment)
+    albedo = np.broadcast_to(environment.albedo_at(betas), betas.shape).tolist()
+    orientation = resolve_attitude(attitude, spacecraft, float(betas[0]))
+    if orientation.frame == "orbit":          # the missing unit-sky geometries built together
+        _build_unit_geometries(spacecraft, orientation, radius, betas.tolist(), albedo_samples)
+    geometries = []
+    for beta, reflectance in zip(betas.tolist(), albedo):
+        if orientation.frame == "inertial":                         # only Sun-pointing turns with β
+            orientation = resolve_attitude(attitude, spacecraft, beta)
+        scales = (environment.solar_irradiance, reflectance, environment.earth_ir)
+        geometries.append(_kept_geometry(spacecraft, orientation, radius, beta, albedo_samples, scales))
+    return geometries
+
+
+def _unit_key(spacecraft, orientation, radius, beta, albedo_samples):
+    return (spacecraft.areas.tobytes(), spacecraft.normals.tobytes(), radius, beta, albedo_samples, orientation.key)
+
+
+def _build_unit_geometries(spacecraft, orientation, radius, betas, albedo_samples):
+    """Build and keep the unit-sky geometries of faces fixed in the orbit frame
+    (``orientation``) missing at the β of ``betas``, their view factors evaluated over
+    every missing (β, ν) at once."""
+    missing = list(dict.fromkeys(b for b in betas
+                                 if _unit_key(spacecraft, orientation, radius, b, albedo_samples)
+                                 not in _UNIT_GEOMETRIES))
+    if len(missing) < 2:
+        return
+    at = _sampled_anomalies(orientation, albedo_samples)
+    factors = orbit_frame_factors(spacecraft.areas, orientation.normals, radius, missing, at, UNIT_SKY)
+    for beta, sampled in zip(missing, factors, strict=True):
+        unit = _geometry(spacecraft.areas.copy(), spacecraft.normals.copy(), orientation, radius, beta,
+                         albedo_samples, UNIT_SKY, sampled)
+        _keep(_UNIT_GEOMETRIES, _unit_key(spacecraft, orientation, radius, beta, albedo_samples), _read_only(unit))
+
+
+def _kept_geometry(spacecraft, orientation, radius, beta, albedo_samples, scales):
+    """The kept geometry for checked inputs, else built and kept: the sky's three
+    intensities ``scales`` (I_s, the albedo at β, I_E) scale the kept unit-sky geometry
+    of the same faces, orbit and attitude."""
+    shape = _unit_key(spacecraft, orientation, radius, beta, albedo_samples)
+    key = shape + scales
     kept = _GEOMETRIES.get(key)
     if kept is not None:
         _GEOMETRIES.move_to_end(key)
         return kept
-    geometry = _geometry(spacecraft.areas.copy(), spacecraft.normals.copy(), orientation, radius, beta,
-                         albedo_samples, environment)
+    unit = _UNIT_GEOMETRIES.get(shape)
+    if unit is None:
+        unit = _read_only(_geometry(spacecraft.areas.copy(), spacecraft.normals.copy(), orientation, radius, beta,
+                                    albedo_samples, UNIT_SKY))
+        _keep(_UNIT_GEOMETRIES, shape, unit)
+    else:
+        _UNIT_GEOMETRIES.move_to_end(shape)
+    geometry = _read_only(unit.scaled(*scales))
+    _keep(_GEOMETRIES, key, geometry)
+    return geometry
+
+
+def _read_only(geometry):
     for value in vars(geometry).values():
         if isinstance(value, np.ndarray):
             value.flags.writeable = False
-    _GEOMETRIES[key] = geometry
-    if len(_GEOMETRIES) > GEOMETRY_CACHE_SIZE:
-        _GEOMETRIES.popitem(last=False)
     return geometry
+
+
+def _keep(cache, key, value):
+    cache[key] = value
+    if len(cache) > GEOMETRY_CACHE_SIZE:
+        cache.popitem(last=False)
 
 
 def clear_geometry_cache():
     """Forget the geometries :func:`load_geometry` has kept."""
     _GEOMETRIES.clear()
+    _UNIT_GEOMETRIES.clear()
+    _KEPT_POWERS.clear()
 
 
-def _geometry(areas, body_normals, orientation, radius, beta, count, environment):
+def _sampled_anomalies(orientation, count):
+    """The uniform anomalies (rad) at which :func:`_geometry` samples the albedo of faces
+    fixed in the orbit frame (``orientation``): all ``count`` of them, or the half in
+    [0, π] when every face has a mirror partner."""
+    grid = np.arange(count) * (TWO_PI / count)
+    return grid if _mirror_partners(orientation.normals) is None else grid[:count // 2 + 1]
+
+
+def _geometry(areas, body_normals, orientation, radius, beta, count, environment, sampled=None):
     """The :class:`LoadGeometry` of faces of ``areas`` held as ``orientation`` (a
     :class:`~cubesat_thermal.attitude.FaceOrientation`), inputs checked.
 
@@ -402,16 +554,20 @@ def _geometry(areas, body_normals, orientation, radius, beta, count, environment
     frame, which takes ŝ(ν) to ŝ(−ν); so a face fixed in the orbit frame sees at −ν what
     its mirror-image face sees at ν. When every face has a mirror partner (a box flying
     edge-on: front ↔ rear, the others their own), only ν in [0, π] is computed and the
-    rest filled in exactly: half the cost."""
+    rest filled in exactly: half the cost. ``sampled``: the :class:`~cubesat_thermal.fluxes.LoadFactors`
+    of faces fixed in the orbit frame at :func:`_sampled_anomalies`, if already evaluated
+    (:func:`~cubesat_thermal.fluxes.orbit_frame_factors`)."""
     fixed = orientation.frame == "orbit"
     points = _breakpoints(orientation.normals if fixed else np.zeros((0, 3)), radius, beta)
     mid = 0.5 * (points[:-1] + points[1:])
-    grid = np.arange(count) * (TWO_PI / count)
     partner = _mirror_partners(orientation.normals) if fixed else None
     half = count // 2                                      # count = 2 half + 1
-    sampled = grid if partner is None else grid[:half + 1]
-    at = sampled if fixed else np.concatenate([mid, sampled])          # the pieces' middles too, if turning
-    factors = orientation_factors(areas, orientation, radius, beta, at, environment)
+    if fixed:
+        factors = sampled if sampled is not None else orientation_factors(
+            areas, orientation, radius, beta, _sampled_anomalies(orientation, count), environment)
+    else:                                                  # the pieces' middles too, if turning
+        grid = np.arange(count) * (TWO_PI / count)
+        factors = orientation_factors(areas, orientation, radius, beta, np.concatenate([mid, grid]), environment)
     lit = ~in_eclipse(beta, mid, radius)
     if fixed:
         normals = orientation.normals

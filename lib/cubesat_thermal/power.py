@@ -71,7 +71,7 @@ from .constants import TWO_PI
 from .environment import PAPER, valid_environment
 from .fluxes import load_factors
 from .orbit import check_betas, check_radius, check_single_beta
-from .orbit_load import ALBEDO_SAMPLES, OrbitHeatLoad, load_geometry
+from .orbit_load import ALBEDO_SAMPLES, OrbitHeatLoad, load_geometry, sweep_means, sweep_step_loads
 from .spacecraft import check_spacecraft
 
 __all__ = ["HARVESTED", "HARVESTED_MEAN", "harvested_power", "orbit_harvested_power", "orbit_mean_harvested_power",
@@ -361,7 +361,7 @@ def sweep_mean_power(power, geometries, crafts):
 
 def _sweep_harvest(geometries, crafts):
     electric, dark = _electric_optics(crafts)
-    return np.array([g.mean(electric, dark) for g in geometries]).T                  # (S, B)
+    return sweep_means(geometries, electric, dark)                                 # (S, B)
 
 
 def _sweep_shunt(load, harvest, cells, geometries):
@@ -409,7 +409,7 @@ def step_internal_power(power, geometries, crafts, grids, p_mean):
 
 def _step_harvest(geometries, crafts, grids):
     electric, dark = _electric_optics(crafts)
-    return np.stack([g.step_loads(electric, dark, *grid) for g, grid in zip(geometries, grids)], axis=1)
+    return sweep_step_loads(geometries, electric, dark, grids)
 
 
 def collocated_mean_power(power, grids, h, period, p_mean=None, crafts=None):

@@ -31,6 +31,7 @@ Two solvers integrate Eq 1, C dT/dt = −σ A_eff T⁴ + Q_tot(t):
   uses for Fig 16.
 """
 
+import collections
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -51,7 +52,7 @@ from .collocation import (
 from .constants import TWO_PI
 from .environment import PAPER
 from .orbit import CircularOrbit, check_betas, check_radius, check_single_beta
-from .orbit_load import ALBEDO_SAMPLES, load_geometry
+from .orbit_load import ALBEDO_SAMPLES, load_geometries, load_geometry, sweep_means, sweep_step_loads
 from .power import (
     check_internal_power,
     collocated_mean_power,
@@ -350,6 +351,25 @@ class PeriodicTemperature:
         return self._simpson(self.temperature**4, self.midpoint_temperature**4) ** 0.25
 
 
+_GRIDS = collections.OrderedDict()
+
+
+def _step_grid(breakpoints, n_steps):
+    """:func:`~cubesat_thermal.collocation.step_grid`, the last few thousand kept by
+    their breakpoints and step count (read-only): every design sky of a year, and every
+    finish, cuts the orbit at the same points."""
+    key = (breakpoints.tobytes(), n_steps)
+    grid = _GRIDS.get(key)
+    if grid is None:
+        grid = step_grid(breakpoints, n_steps)
+        for part in grid:
+            part.flags.writeable = False
+        _GRIDS[key] = grid
+        if len(_GRIDS) > 4096:
+            _GRIDS.popitem(last=False)
+    return grid
+
+
 def _solve_periodic(crafts, radius, betas, heat_capacity, steps, power, albedo_samples, environment, attitude):
     """The periodic collocation for every (spacecraft, β) pair at once, as a
     :class:`_Collocated`: ``crafts`` the surface finishes (their faces alike; the first
@@ -357,7 +377,7 @@ def _solve_periodic(crafts, radius, betas, heat_capacity, steps, power, albedo_s
     ``radius`` m and ``betas`` rad (checked), ``power`` a checked
     :class:`~cubesat_thermal.power.InternalPower` (None: none); the loads' geometry is
     built here, one per β (:func:`~cubesat_thermal.orbit_load.load_geometry`)."""
-    geometries = [load_geometry(crafts[0], radius, float(b), albedo_samples, environment, attitude) for b in betas]
+    geometries = load_geometries(crafts[0], radius, betas, albedo_samples, environment, attitude)
     for i, craft in enumerate(crafts[1:], 1):
         geometries[0].check(craft, f"spacecraft[{i}]")
     alpha = np.array([c.absorptivity for c in crafts])                             # (S, 6)
@@ -366,7 +386,7 @@ def _solve_periodic(crafts, radius, betas, heat_capacity, steps, power, albedo_s
     orbit = CircularOrbit(radius)
     omega, period = orbit.mean_motion, orbit.period
     p_mean = sweep_mean_power(power, geometries, crafts)                           # (S, B)
-    q0 = np.array([g.mean(alpha, eps) for g in geometries]).T                      # (S, B)
+    q0 = sweep_means(geometries, alpha, eps)                                       # (S, B)
     t0 = equilibrium_temperature(q0 + p_mean, area)
     # Keep h/τ small when the heat capacity is small (τ ∝ C) or the orbit long.
     tau = linear_time_constant(heat_capacity, area, t0)
@@ -379,7 +399,7 @@ def _solve_periodic(crafts, radius, betas, heat_capacity, steps, power, albedo_s
             f"orbit (8 per time constant tau = {float(np.min(tau)):.4g} s), and {cases} cases (surface finishes x "
             f"betas) at once would need {cases * needed} steps, more than {MAX_SWEEP_STEPS}: sweep fewer betas (a "
             "coarser beta_step) or fewer finishes, or take a larger heat capacity")
-    grids = [step_grid(g.breakpoints, needed) for g in geometries]
+    grids = [_step_grid(g.breakpoints, needed) for g in geometries]
     start = np.array([grid[0] for grid in grids])                                  # (B, n)
     width = np.array([grid[1] for grid in grids])
     h = np.broadcast_to(width / omega, (len(crafts),) + width.shape)               # (S, B, n)
@@ -387,7 +407,7 @@ def _solve_periodic(crafts, radius, betas, heat_capacity, steps, power, albedo_s
     if power is not None and power.kind == "callable":      # the mean the collocation integrates
         collocated = collocated_mean_power(power, grids, h, period, p_mean, crafts)
     q = step_internal_power(power, geometries, crafts, grids, p_mean)
-    q = q + np.stack([g.step_loads(alpha, eps, *grid) for g, grid in zip(geometries, grids)], axis=1)  # (S, B, n, 3)
+    q = q + sweep_step_loads(geometries, alpha, eps, grids)                        # (S, B, n, 3)
     sigma_area = np.broadcast_to(k.STEFAN_BOLTZMANN * area, t0.shape)
     cap = np.full(t0.shape, heat_capacity)
     t, tm, fs, fe = hermite_simpson(h, q[..., 0], q[..., 1], q[..., 2], sigma_area, cap, t0)
