@@ -73,6 +73,8 @@ def cases():
     for cls, kwargs in EXPLORERS.items():
         explorer = getattr(w, cls)(**kwargs)
         for name in explorer.controls:
+            if getattr(explorer.controls[name], "disabled", False):      # inert in this state
+                continue
             state = {}
             yield (f"{cls}: {name}", lambda e=explorer, n=name, s=state: e.step(**{n: _next(e.controls[n], s)}),
                    "one student step, kernel side (compute + draw + PNG)")
@@ -84,6 +86,8 @@ if __name__ == "__main__":
     for cls in chosen:
         explorer = getattr(w, cls)(**EXPLORERS.get(cls, {}))
         for name in explorer.controls:
+            if getattr(explorer.controls[name], "disabled", False):      # inert in this state
+                continue
             med, full, n = summary(control_steps(explorer, name))
             print(f"{cls:<24} {name:<24} {med['compute']:>6.1f}ms {med['draw']:>6.1f}ms {med['encode']:>6.1f}ms "
                   f"{sum(med.values()):>6.1f}ms  {full}/{n}", flush=True)

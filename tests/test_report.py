@@ -115,6 +115,27 @@ def test_own_cubesat_explorer_shows_the_report_and_refuses_bad_values():
     assert explorer.error is None
 
 
+def test_own_cubesat_explorer_disables_the_orbit_slider_the_orbit_does_not_read():
+    """An inclined orbit ignores the LTAN and a Sun-synchronous one the inclination: the
+    ignored slider is disabled (a student cannot move a slider that changes nothing),
+    and moving it anyway leaves the report as it was."""
+    from cubesat_thermal.widgets.own_cubesat import OwnCubeSatExplorer
+
+    explorer = OwnCubeSatExplorer(draw=False)
+    ltan, inclination = explorer.controls["ltan"], explorer.controls["inclination_deg"]
+    assert (ltan.disabled, inclination.disabled) == (True, False)
+    before = explorer.state["report"].hottest["temperature"]
+    explorer.step(ltan=6.0)
+    assert explorer.state["report"].hottest["temperature"] == before
+    explorer.controls["orbit"].value = "Sun-synchronous"
+    assert (ltan.disabled, inclination.disabled) == (False, True)
+    sso = explorer.state["report"].hottest["temperature"]
+    explorer.step(inclination_deg=10.0)
+    assert explorer.state["report"].hottest["temperature"] == sso
+    explorer.controls["orbit"].value = "inclined"
+    assert (ltan.disabled, inclination.disabled) == (True, False)
+
+
 def test_own_cubesat_explorer_scales_the_heat_capacity_with_the_box():
     # A 6U at 6000 J/K against the same report computed directly: the explorer's C is
     # 1000 J/K per unit, so a bigger box swings less than a 1U would at its C.

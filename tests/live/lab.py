@@ -367,9 +367,12 @@ def explorer_timings(lab, kernel, after=0):
 # --- every control of an explorer ------------------------------------------------------
 
 #: The controls of an explorer a student can move, in page order: slider handles,
-#: dropdowns, toggle buttons, check boxes, number and date fields (a disabled check box,
-#: such as the end-of-life box of a finish without end-of-life values, cannot be moved).
-CONTROLS = (".widget-slider .noUi-handle, .widget-dropdown select, .widget-toggle-buttons, "
+#: dropdowns, toggle buttons, check boxes, number and date fields. A disabled control
+#: cannot be moved and is left out: the end-of-life box of a finish without end-of-life
+#: values, or a slider that the present state of another control makes inert (the LTAN
+#: of an inclined orbit).
+CONTROLS = (".widget-slider .noUi-target:not([disabled]) .noUi-handle, .widget-dropdown select:not(:disabled), "
+            ".widget-toggle-buttons, "
             ".widget-checkbox input[type=checkbox]:not(:disabled), .widget-text input, "
             ".widget-datepicker input")
 

@@ -36,6 +36,14 @@ def box(size, alpha_u, eps_u):
     return sat, HEAT_CAPACITY_PER_U * int(np.prod(SIZES[size]))
 
 
+def _orbit_sliders(controls):
+    """Only the slider the orbit reads can be moved: the LTAN of a Sun-synchronous
+    orbit, the inclination of an inclined one (the other is disabled)."""
+    sso = controls["orbit"].value == "Sun-synchronous"
+    controls["ltan"].disabled = not sso
+    controls["inclination_deg"].disabled = sso
+
+
 class OwnCubeSatExplorer(Explorer):
     """Box size, bare finish (a row of :mod:`cubesat_thermal.finishes` from the finish
     menu, ``finish``, or α_u and ε_u by hand; cells on every face but nadir, 60 % covered), orbit
@@ -64,6 +72,8 @@ class OwnCubeSatExplorer(Explorer):
                                          description="attitude"),
         }
         self._reports = collections.OrderedDict()
+        controls["orbit"].observe(lambda change: _orbit_sliders(controls), names="value")
+        _orbit_sliders(controls)
         super().__init__(controls, draw=draw)
 
     def compute(self, size, alpha_u, eps_u, altitude_km, orbit, ltan, inclination_deg, attitude):
