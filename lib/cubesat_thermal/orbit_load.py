@@ -36,13 +36,20 @@ the Sun. Q_tot(ν) is held as an :class:`OrbitHeatLoad`:
 * the Earth-IR load (Eq 12) is constant.
 
 The optics-free part of all this, a :class:`LoadGeometry` (per face, W per unit α or
-ε), is what the β sweeps compute once per β and reuse for every surface finish.
-:func:`load_geometry` also keeps the last :data:`GEOMETRY_CACHE_SIZE` geometries it
-built, keyed by everything they depend on (face areas and normals, radius, β, albedo
-samples, environment; the attitude, and the face kept on the Sun), so a second sweep with another finish on the
-same orbit, as an explorer's ε_u slider asks for, skips the geometry (about nine
-tenths of a sweep's time) and only solves. The arrays of a kept geometry are read-only;
-:func:`clear_geometry_cache` forgets them all.
+ε), is what the β sweeps compute once per β and reuse for every surface finish. Each
+load is linear in its own intensity (the solar one in I_s, the albedo in γ I_s, the
+Earth IR in I_E), so a geometry is built once under :data:`UNIT_SKY` and scaled for
+each sky (:meth:`LoadGeometry.scaled`): the six design skies of a year share their view
+factors. :func:`load_geometry` keeps the last :data:`GEOMETRY_CACHE_SIZE` unit-sky
+geometries it built, keyed by everything they depend on (face areas and normals,
+radius, β, albedo samples; the attitude, and the face kept on the Sun), and as many
+scaled ones (keyed by the sky's I_s, γ at β and I_E as well), so a second sweep with
+another finish or another sky on the same orbit, as an explorer's sliders ask for,
+skips the geometry (about nine tenths of a sweep's time) and only solves.
+:func:`load_geometries` does it for every β of a sweep, the inputs checked once, and
+:func:`sweep_step_loads` and :func:`sweep_means` evaluate the loads of every β at once.
+The arrays of a kept geometry are read-only; :func:`clear_geometry_cache` forgets them
+all.
 """
 
 from collections import OrderedDict
@@ -76,7 +83,7 @@ __all__ = ["ALBEDO_SAMPLES", "GEOMETRY_CACHE_SIZE", "LoadGeometry", "clear_geome
 #: interpolant (odd, so the interpolant has no Nyquist term), for every solver.
 ALBEDO_SAMPLES = 65
 
-#: How many nadir-pointing :class:`LoadGeometry` :func:`load_geometry` keeps (a few kB each).
+#: How many :class:`LoadGeometry` :func:`load_geometry` keeps, unit-sky and scaled each (a few kB each).
 GEOMETRY_CACHE_SIZE = 1024
 
 _GEOMETRIES = OrderedDict()
