@@ -71,7 +71,7 @@ from .constants import TWO_PI
 from .environment import PAPER, valid_environment
 from .fluxes import load_factors
 from .orbit import check_betas, check_radius, check_single_beta
-from .orbit_load import ALBEDO_SAMPLES, OrbitHeatLoad, load_geometry, sweep_means, sweep_step_loads
+from .orbit_load import ALBEDO_SAMPLES, OrbitHeatLoad, load_geometries, load_geometry, sweep_means, sweep_step_loads
 from .spacecraft import check_spacecraft
 
 __all__ = ["HARVESTED", "HARVESTED_MEAN", "harvested_power", "orbit_harvested_power", "orbit_mean_harvested_power",
@@ -116,8 +116,9 @@ def orbit_mean_harvested_power(spacecraft, radius, beta, environment=PAPER):
     environment = valid_environment(environment)
     if np.ndim(beta) == 0:
         return float(orbit_harvested_power(spacecraft, radius, check_single_beta(beta), environment).mean)
-    betas = check_betas(beta)
-    return np.array([orbit_harvested_power(spacecraft, radius, float(b), environment).mean for b in betas])
+    geometries = load_geometries(spacecraft, radius, check_betas(beta), ALBEDO_SAMPLES, environment)
+    electric, dark = _electric_optics([spacecraft])
+    return sweep_means(geometries, electric, dark)[0]
 
 
 def internal_power_budget(spacecraft, radius, beta, environment=PAPER, radio_power=0.0):
