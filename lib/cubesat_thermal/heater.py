@@ -151,6 +151,10 @@ ABSOLUTE_TOLERANCE = 1e-6
 
 _SINGLE = "satellite"          # the single node's name (network.single_node)
 _SAMPLES_PER_STEP = 8          # dense-output samples between two integrator steps, for the extremes
+#: The single node's fixed step, s (about 1200 an orbit): RK4's error over an orbit
+#: is then ~1e-9 K, well inside PERIODIC_TOLERANCE.
+SINGLE_NODE_STEP = 5.0
+_SAMPLES_PER_SINGLE_STEP = 2   # Hermite samples per fixed step of the single node (every 2.5 s), for the extremes
 
 
 # ------------------------------------------------------------------ the result
@@ -269,9 +273,25 @@ class _Thermostat:
             return False
         return on
 
+    def node_heat(self, times, piece):
+        """Q + P of the heated node alone (without the heater) at the ``times`` (s, an
+        array) on ``piece``, W: :meth:`heat` for many instants at once."""
+        i = self.index
+        nu = self.omega * np.asarray(times, dtype=float)
+        kn = np.multiply.outer(nu, self.harmonics)
+        c = self.solar[piece, i]
+        q = (c[0] + c[1] * np.cos(nu) + c[2] * np.sin(nu) + np.cos(kn) @ self.cosine[i] + np.sin(kn) @ self.sine[i]
+             + self.constant[i])
+        for j, power in self.called:
+            if j == i:
+                q = q + np.asarray(power_at(power, nu), dtype=float)
+        return q
+
     def orbit(self, y, on, record=False):
         """One orbit from T(0) = ``y`` with the heater ``on``: T(P), u(P), the time ON
         (s), the switches ON, and (``record``) the samples (times, temperatures, states)."""
+        if len(self.capacity) == 1:
+            return self._single_orbit(y, on, record)
         y = np.array(y, dtype=float)
         on = self.switched(y, on)
         on_time, switches = 0.0, 0
@@ -326,6 +346,107 @@ class _Thermostat:
                         states.append(np.array([on]))
         samples = (np.concatenate(times), np.concatenate(temps), np.concatenate(states)) if record else None
         return y, on, on_time, switches, samples
+
+    def _grid(self):
+        """The single node's fixed steps, piece by piece: [(times, Q at the steps' ends and
+        midpoints (2n + 1,), W)], computed once for every orbit of this model."""
+        if getattr(self, "_steps", None) is None:
+            self._steps = []
+            for piece, a, b in zip(self.pieces, self.edges[:-1], self.edges[1:]):
+                n = max(1, int(np.ceil((b - a) / SINGLE_NODE_STEP)))
+                half = np.linspace(a, b, 2 * n + 1)
+                self._steps.append((half[::2].tolist(), self.node_heat(half, piece).tolist()))
+        return self._steps
+
+    def _single_orbit(self, y, on, record):
+        """:meth:`orbit` for a single node (N = 1), C dT/dt = Q(t) + P_h u − e T⁴ − g T
+        (e = σ(εA) + σ L_R, g = L_G, both 0 for a node on its own): not stiff (its time
+        constant is of the order of the orbit), so integrated by the classical
+        fourth-order Runge–Kutta on fixed steps of about SINGLE_NODE_STEP in each piece
+        (Q at the steps' ends and midpoints computed once for every orbit), each switch
+        found inside its step by a root find on the step's length (brentq, to 1e-9 s)
+        and the rest of that step taken from it; the samples are the steps' ends and
+        cubic Hermite points between them."""
+        temp = float(np.asarray(y, dtype=float).reshape(-1)[0])
+        on = first = self.switched(np.array([temp]), on)
+        start = temp
+        capacity = float(self.capacity[0])
+        e = float(self.emission[0] + self.lap_r[0, 0])
+        g = float(self.lap_g[0, 0])
+        on_at, off_at, rating = self.on_at, self.off_at, self.rating
+        on_time, switches = 0.0, 0
+        steps = []                      # (t0, s, T0, T1, Q(t0), Q(t0 + s), on, a switch at t0)
+
+        def advance(temp0, s, q0, qm, q1, heater):
+            k1 = (q0 + heater - e * temp0**4 - g * temp0) / capacity
+            y2 = temp0 + 0.5 * s * k1
+            k2 = (qm + heater - e * y2**4 - g * y2) / capacity
+            y3 = temp0 + 0.5 * s * k2
+            k3 = (qm + heater - e * y3**4 - g * y3) / capacity
+            y4 = temp0 + s * k3
+            k4 = (q1 + heater - e * y4**4 - g * y4) / capacity
+            return temp0 + s * (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0
+
+        for piece, (times, q) in zip(self.pieces, self._grid()):
+            t0, q0, switched_at = times[0], q[0], False
+            j, n = 0, len(times) - 1
+            while j < n:
+                t1, q1 = times[j + 1], q[2 * j + 2]
+                s = t1 - t0
+                qm = q[2 * j + 1] if t0 == times[j] else float(self.node_heat([t0 + 0.5 * s], piece)[0])
+                heater = rating if on else 0.0
+                temp0 = temp
+                end = advance(temp0, s, q0, qm, q1, heater)
+                level = off_at if on else on_at
+                if (end > level) if on else (end < level):
+                    def miss(length, t0=t0, temp0=temp0, q0=q0, heater=heater, level=level, piece=piece):
+                        qm, q1 = self.node_heat([t0 + 0.5 * length, t0 + length], piece)
+                        return advance(temp0, length, q0, qm, q1, heater) - level
+
+                    length = brentq(miss, 0.0, s, xtol=1e-9)
+                    qm, q_end = self.node_heat([t0 + 0.5 * length, t0 + length], piece)
+                    end = advance(temp0, length, q0, qm, q_end, heater)
+                    if record:
+                        steps.append((t0, length, temp0, end, q0, float(q_end), on, switched_at))
+                    if on:
+                        on_time += length
+                    t0, q0, temp, switched_at = t0 + length, float(q_end), end, True
+                    on = not on
+                    switches += on
+                    if switches > MAX_SWITCHES:
+                        raise ValueError(f"hysteresis = {off_at - on_at:.6g} K makes the thermostat switch "
+                                         f"on more than {MAX_SWITCHES} times an orbit (it chatters): widen it")
+                    continue
+                if record:
+                    steps.append((t0, s, temp0, end, q0, q1, on, switched_at))
+                if on:
+                    on_time += s
+                temp, switched_at = end, False
+                j += 1
+                t0, q0 = times[j], q[2 * j]
+        samples = self._single_samples(steps, start, first) if record else None
+        return np.array([temp]), on, on_time, switches, samples
+
+    def _single_samples(self, steps, start, first):
+        """The single node's samples (times, temperatures (times, 1), states) from its
+        steps: T(0), then for each step its start again after a switch (the other
+        state) and _SAMPLES_PER_SINGLE_STEP cubic Hermite points up to its end."""
+        t0, s, a, b, qa, qb, on, after = (np.array(c) for c in zip(*steps))
+        heater = np.where(on, self.rating, 0.0)
+        capacity, e, g = float(self.capacity[0]), float(self.emission[0] + self.lap_r[0, 0]), float(self.lap_g[0, 0])
+        fa = (qa + heater - e * a**4 - g * a) / capacity
+        fb = (qb + heater - e * b**4 - g * b) / capacity
+        theta = np.arange(1, _SAMPLES_PER_SINGLE_STEP + 1) / _SAMPLES_PER_SINGLE_STEP
+        h00, h10 = 2 * theta**3 - 3 * theta**2 + 1, theta**3 - 2 * theta**2 + theta
+        h01, h11 = -2 * theta**3 + 3 * theta**2, theta**3 - theta**2
+        inner = (np.outer(a, h00) + np.outer(s * fa, h10) + np.outer(b, h01) + np.outer(s * fb, h11))
+        times = np.column_stack([t0, t0[:, None] + s[:, None] * theta])
+        temps = np.column_stack([a, inner])
+        keep = np.ones(times.shape, dtype=bool)
+        keep[:, 0] = after.astype(bool)
+        states = np.repeat(on.astype(bool)[:, None], times.shape[1], axis=1)
+        return (np.concatenate([[0.0], times[keep]]), np.concatenate([[start], temps[keep]])[:, None],
+                np.concatenate([[first], states[keep]]))
 
 
 def _shoot(model, y, on, jacobian=None, limit=MAX_ORBITS):
