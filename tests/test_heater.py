@@ -72,6 +72,43 @@ def test_single_node_thermostat_against_a_direct_integration(box):
     assert box.switches == direct["switches"]
 
 
+@pytest.mark.parametrize("rating, band, least", [(25.0, 0.3, 10), (30.0, 0.05, 60)])
+def test_single_node_switching_often_against_a_direct_integration(rating, band, least):
+    # a narrow band and a rating well above the need: the heater cycles many times in
+    # eclipse (with 0.05 K, several times inside one of the single node's fixed steps);
+    # every sample of the periodic orbit against the direct DOP853 run's dense output at
+    # the same instant (the orbit's first state is only its start: the direct run
+    # iterates orbits to its own periodic state)
+    run = ct.size_heater(SC, R, BETA, ZERO_C, rating=rating, hysteresis=band)
+    load = ct.orbit_heat_load(SC, R, BETA)
+    emission = 5.670373e-8 * SC.a_eff
+
+    def rates(t, temp, piece, on):
+        q = float(load(load.mean_motion * t, piece)) + (rating if on else 0.0)
+        return [(q - emission * temp[0] ** 4) / ct.HEAT_CAPACITY]
+
+    direct = thermostat_orbits(rates, load, run.temperature[0].copy(), 0, ZERO_C, band, rating, 1e-8, 400)
+    print(f"single node, {rating} W, band {band} K: duty {run.duty_cycle:.8f} (direct {direct['duty']:.8f}), "
+          f"switches {run.switches} (direct {direct['switches']}), t_max {run.t_max:.6f} K "
+          f"(direct {direct['t_max']:.6f})")
+    assert run.switches == direct["switches"] and run.switches > least
+    assert abs(run.duty_cycle - direct["duty"]) < 1e-5
+    assert abs(run.t_min - direct["t_min"]) < 1e-4 and abs(run.t_max - direct["t_max"]) < 1e-3
+    assert ZERO_C - 1e-6 < run.t_min and run.t_max > ZERO_C + 20.0
+    # the trace: temperature and heater state at every sample (away from the switches,
+    # where the two runs' instants differ by their event tolerances)
+    switch_times = np.array([seg[0] for seg in direct["segments"]])
+    worst, checked = 0.0, 0
+    for t, temp, on in zip(run.time, run.temperature[:, 0], run.heater_on, strict=True):
+        start, end, state, dense = next(seg for seg in direct["segments"] if seg[0] <= t <= seg[1])
+        worst = max(worst, abs(temp - dense(t)[0]))
+        if np.min(np.abs(switch_times - t)) > 1e-3 and abs(end - t) > 1e-3:
+            assert on == state, f"the heater's state at t = {t:.3f} s"
+            checked += 1
+    print(f"  the trace against the dense output: {worst:.2e} K at worst, {checked} states checked")
+    assert worst < 1e-6 and checked > 1000
+
+
 def test_a_lower_rating_lets_the_single_node_fall_below_the_set_point(box):
     low = ct.size_heater(SC, R, BETA, ZERO_C, rating=0.8 * box.rating)
     assert not low.sized and low.rating == 0.8 * box.rating
@@ -132,7 +169,7 @@ def thermostat_orbits(rates, load, temp, node, set_point, hysteresis, rating, to
     on, previous = False, None
     for _ in range(max_orbits):
         first = temp.copy()
-        on_time, switches, samples = 0.0, 0, [temp[node]]
+        on_time, switches, samples, segments = 0.0, 0, [temp[node]], []
         for piece, (a, b) in enumerate(zip(edges[:-1], edges[1:])):
             t = a
             while t < b - 1e-9:
@@ -149,6 +186,7 @@ def thermostat_orbits(rates, load, temp, node, set_point, hysteresis, rating, to
                                 rtol=1e-11, atol=1e-9, dense_output=True)
                 end = sol.t_events[0][0] if sol.status == 1 else b
                 samples.extend(sol.sol(np.linspace(t, end, 200))[node])
+                segments.append((t, end, on, sol.sol))
                 if on:
                     on_time += end - t
                 temp = sol.y_events[0][0] if sol.status == 1 else sol.y[:, -1]
@@ -158,7 +196,7 @@ def thermostat_orbits(rates, load, temp, node, set_point, hysteresis, rating, to
                     switches += on
         if previous is not None and np.max(np.abs(first - previous)) < tolerance:
             return {"duty": on_time / period, "switches": switches, "t_min": min(samples),
-                    "t_max": max(samples), "mean": rating * on_time / period}
+                    "t_max": max(samples), "mean": rating * on_time / period, "segments": segments}
         previous = first
     raise AssertionError("the direct integration did not settle")
 
