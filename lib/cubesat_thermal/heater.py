@@ -46,7 +46,13 @@ between the loads' breakpoints (never across the jumps at eclipse entry and exit
 piece with its own one-sided load), with *event detection* on the heated node: while
 OFF an event at T = T_set (falling) stops the integration, the heater turns ON and the
 integration restarts from that instant and state; while ON the same at T_set +
-hysteresis (rising). That is the orbit map Φ: (T(0), u(0)) → (T(P), u(P)). The periodic
+hysteresis (rising). The single node (the whole box, N = 1) is not stiff (its time
+constant is of the order of the orbit) and is integrated instead by the classical
+fourth-order Runge–Kutta on fixed steps of :data:`SINGLE_NODE_STEP` in each piece, its
+load at the steps' ends and midpoints computed once for every orbit, each switch found
+inside its step by a root find on the step's length and the rest of the step taken
+from there (over an orbit the same T(P) as a tight DOP853 integration to about 1e-10
+K, the time ON to 1e-7 s). That is the orbit map Φ: (T(0), u(0)) → (T(P), u(P)). The periodic
 state is its fixed point, found by shooting: Newton's method on T(0) with u(0) held, the
 Jacobian of Φ by finite differences (one extra orbit per node), safeguarded by
 orbit-to-orbit iteration whenever a Newton step does not reduce the residual or the heater's
@@ -130,7 +136,7 @@ from .power import (
 from .spacecraft import check_spacecraft
 
 __all__ = ["HeaterSizing", "size_heater", "thermostat_periodic", "PERIODIC_TOLERANCE", "MAX_ORBITS", "MAX_SWITCHES",
-           "RATING_TOLERANCE", "SET_POINT_SLACK", "RELATIVE_TOLERANCE", "ABSOLUTE_TOLERANCE"]
+           "RATING_TOLERANCE", "SET_POINT_SLACK", "RELATIVE_TOLERANCE", "ABSOLUTE_TOLERANCE", "SINGLE_NODE_STEP"]
 
 #: The periodic state with the thermostat: T(P) and T(0) agree to this, K (and the
 #: heater is in the same state at both ends).
@@ -145,14 +151,14 @@ RATING_TOLERANCE = 0.01
 #: integration's accuracy at the switching events, well below the dip of a rating
 #: RATING_TOLERANCE too small).
 SET_POINT_SLACK = 1e-5
-#: scipy Radau's tolerances in the thermostat's integration (relative; absolute, K).
+#: scipy Radau's tolerances in the thermostat's integration of a network (relative; absolute, K).
 RELATIVE_TOLERANCE = 1e-8
 ABSOLUTE_TOLERANCE = 1e-6
 
 _SINGLE = "satellite"          # the single node's name (network.single_node)
 _SAMPLES_PER_STEP = 8          # dense-output samples between two integrator steps, for the extremes
 #: The single node's fixed step, s (about 1200 an orbit): RK4's error over an orbit
-#: is then ~1e-9 K, well inside PERIODIC_TOLERANCE.
+#: is then about 1e-10 K (measured against DOP853 at 1e-13), well inside PERIODIC_TOLERANCE.
 SINGLE_NODE_STEP = 5.0
 _SAMPLES_PER_SINGLE_STEP = 2   # Hermite samples per fixed step of the single node (every 2.5 s), for the extremes
 
