@@ -51,7 +51,7 @@ constant is of the order of the orbit) and is integrated instead by the classica
 fourth-order Runge–Kutta on fixed steps of :data:`SINGLE_NODE_STEP` in each piece, its
 load at the steps' ends and midpoints computed once for every orbit, each switch found
 inside its step by a root find on the step's length and the rest of the step taken
-from there (over an orbit the same T(P) as a tight DOP853 integration to about 1e-10
+from there (over an orbit the same T(P) as a tight DOP853 integration to about 1e-9
 K, the time ON to 1e-7 s). That is the orbit map Φ: (T(0), u(0)) → (T(P), u(P)). The periodic
 state is its fixed point, found by shooting: Newton's method on T(0) with u(0) held, the
 Jacobian of Φ by finite differences (one extra orbit per node), safeguarded by
@@ -157,10 +157,10 @@ ABSOLUTE_TOLERANCE = 1e-6
 
 _SINGLE = "satellite"          # the single node's name (network.single_node)
 _SAMPLES_PER_STEP = 8          # dense-output samples between two integrator steps, for the extremes
-#: The single node's fixed step, s (about 1200 an orbit): RK4's error over an orbit
-#: is then about 1e-10 K (measured against DOP853 at 1e-13), well inside PERIODIC_TOLERANCE.
-SINGLE_NODE_STEP = 5.0
-_SAMPLES_PER_SINGLE_STEP = 2   # Hermite samples per fixed step of the single node (every 2.5 s), for the extremes
+#: The single node's fixed step, s (about 600 an orbit): RK4's error over an orbit
+#: is then about 1e-9 K (measured against DOP853 at 1e-13), well inside PERIODIC_TOLERANCE.
+SINGLE_NODE_STEP = 10.0
+_SAMPLES_PER_SINGLE_STEP = 4   # Hermite samples per fixed step of the single node (every 2.5 s), for the extremes
 
 
 # ------------------------------------------------------------------ the result
