@@ -109,6 +109,23 @@ def test_single_node_switching_often_against_a_direct_integration(rating, band, 
     assert worst < 1e-6 and checked > 1000
 
 
+def test_the_load_series_and_its_minimum_against_cosines_and_sines():
+    from cubesat_thermal.heater import _minimum_load, _series
+    load = ct.orbit_heat_load(SC, R, BETA)
+    nu = np.linspace(-1.0, 7.5, 5001)
+    k_nu = np.outer(nu, np.arange(len(load.albedo_cosine)))
+    written = np.cos(k_nu) @ load.albedo_cosine + np.sin(k_nu) @ load.albedo_sine
+    assert np.max(np.abs(_series(nu, load.albedo_cosine, load.albedo_sine) - written)) < 1e-12
+    assert np.max(np.abs(_series(nu, load.albedo_cosine, load.albedo_sine) - load.albedo(nu))) < 1e-12
+    # the minimum of Q (W), one-sided at the eclipse's jumps: the load itself on a grid
+    # ten times finer than the one polished, piece by piece
+    fine, piece = load.sampled_pieces(samples_per_degree=200)
+    q = load(fine, piece)
+    print(f"min Q {_minimum_load(load):.9f} W, on 200 a degree {q.min():.9f} W")
+    assert _minimum_load(load) <= q.min() + 1e-12
+    assert q.min() - _minimum_load(load) < 1e-6
+
+
 def test_a_lower_rating_lets_the_single_node_fall_below_the_set_point(box):
     low = ct.size_heater(SC, R, BETA, ZERO_C, rating=0.8 * box.rating)
     assert not low.sized and low.rating == 0.8 * box.rating
