@@ -109,6 +109,34 @@ def test_single_node_switching_often_against_a_direct_integration(rating, band, 
     assert worst < 1e-6 and checked > 1000
 
 
+def test_a_one_node_network_with_a_varying_power_against_a_direct_integration():
+    # a network of one node (the single node's fixed-step integration, with its power a
+    # callable P(nu) evaluated at the steps) against the direct DOP853 run with P
+    # written out here
+    from cubesat_thermal.network import single_node
+
+    def power(nu):
+        return 1.0 + 0.5 * np.cos(nu)
+
+    rating = 15.0
+    run = thermostat_periodic(single_node(power=power), SC, R, BETA, "satellite", ZERO_C, rating)
+    load = ct.orbit_heat_load(SC, R, BETA)
+    emission = 5.670373e-8 * SC.a_eff
+
+    def rates(t, temp, piece, on):
+        nu = load.mean_motion * t
+        q = float(load(nu, piece)) + 1.0 + 0.5 * math.cos(nu) + (rating if on else 0.0)
+        return [(q - emission * temp[0] ** 4) / ct.HEAT_CAPACITY]
+
+    direct = thermostat_orbits(rates, load, np.array([280.0]), 0, ZERO_C, 1.0, rating, 1e-8, 400)
+    print(f"one-node network, P(nu): duty {run['duty_cycle']:.8f} (direct {direct['duty']:.8f}), "
+          f"t_min {run['t_min']:.6f} K (direct {direct['t_min']:.6f}), t_max {run['t_max']:.6f} K "
+          f"(direct {direct['t_max']:.6f})")
+    assert 0.0 < run["duty_cycle"] < 1.0 and run["switches"] == direct["switches"]
+    assert abs(run["duty_cycle"] - direct["duty"]) < 1e-5
+    assert abs(run["t_min"] - direct["t_min"]) < 1e-4 and abs(run["t_max"] - direct["t_max"]) < 1e-3
+
+
 def test_the_load_series_and_its_minimum_against_cosines_and_sines():
     from cubesat_thermal.heater import _minimum_load, _series
     load = ct.orbit_heat_load(SC, R, BETA)
