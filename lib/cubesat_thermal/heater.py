@@ -237,6 +237,7 @@ class _Thermostat:
         self.pieces = np.arange(len(breakpoints) - 1)
         self.solar, self.cosine, self.sine, self.constant, self.called = self._tables()
         self.harmonics = np.arange(self.cosine.shape[1])
+        self._steps = None             # the single node's fixed steps and loads (_grid), once needed
 
     def _tables(self):
         """Each node's heat as coefficients, so that one call evaluates all nodes: the
@@ -366,7 +367,7 @@ class _Thermostat:
     def _grid(self):
         """The single node's fixed steps, piece by piece: [(times, Q at the steps' ends and
         midpoints (2n + 1,), W)], computed once for every orbit of this model."""
-        if getattr(self, "_steps", None) is None:
+        if self._steps is None:
             self._steps = []
             for piece, a, b in zip(self.pieces, self.edges[:-1], self.edges[1:]):
                 n = max(1, int(np.ceil((b - a) / SINGLE_NODE_STEP)))
