@@ -46,7 +46,13 @@ between the loads' breakpoints (never across the jumps at eclipse entry and exit
 piece with its own one-sided load), with *event detection* on the heated node: while
 OFF an event at T = T_set (falling) stops the integration, the heater turns ON and the
 integration restarts from that instant and state; while ON the same at T_set +
-hysteresis (rising). That is the orbit map Φ: (T(0), u(0)) → (T(P), u(P)). The periodic
+hysteresis (rising). The single node (the whole box, N = 1) is not stiff (its time
+constant is of the order of the orbit) and is integrated instead by the classical
+fourth-order Runge–Kutta on fixed steps of :data:`SINGLE_NODE_STEP` in each piece, its
+load at the steps' ends and midpoints computed once for every orbit, each switch found
+inside its step by a root find on the step's length and the rest of the step taken
+from there (over an orbit the same T(P) as a tight DOP853 integration to about 1e-9
+K, the time ON to 1e-7 s). That is the orbit map Φ: (T(0), u(0)) → (T(P), u(P)). The periodic
 state is its fixed point, found by shooting: Newton's method on T(0) with u(0) held, the
 Jacobian of Φ by finite differences (one extra orbit per node), safeguarded by
 orbit-to-orbit iteration whenever a Newton step does not reduce the residual or the heater's
@@ -130,7 +136,7 @@ from .power import (
 from .spacecraft import check_spacecraft
 
 __all__ = ["HeaterSizing", "size_heater", "thermostat_periodic", "PERIODIC_TOLERANCE", "MAX_ORBITS", "MAX_SWITCHES",
-           "RATING_TOLERANCE", "SET_POINT_SLACK", "RELATIVE_TOLERANCE", "ABSOLUTE_TOLERANCE"]
+           "RATING_TOLERANCE", "SET_POINT_SLACK", "RELATIVE_TOLERANCE", "ABSOLUTE_TOLERANCE", "SINGLE_NODE_STEP"]
 
 #: The periodic state with the thermostat: T(P) and T(0) agree to this, K (and the
 #: heater is in the same state at both ends).
@@ -145,12 +151,16 @@ RATING_TOLERANCE = 0.01
 #: integration's accuracy at the switching events, well below the dip of a rating
 #: RATING_TOLERANCE too small).
 SET_POINT_SLACK = 1e-5
-#: scipy Radau's tolerances in the thermostat's integration (relative; absolute, K).
+#: scipy Radau's tolerances in the thermostat's integration of a network (relative; absolute, K).
 RELATIVE_TOLERANCE = 1e-8
 ABSOLUTE_TOLERANCE = 1e-6
 
 _SINGLE = "satellite"          # the single node's name (network.single_node)
 _SAMPLES_PER_STEP = 8          # dense-output samples between two integrator steps, for the extremes
+#: The single node's fixed step, s (about 600 an orbit): RK4's error over an orbit
+#: is then about 1e-9 K (measured against DOP853 at 1e-13), well inside PERIODIC_TOLERANCE.
+SINGLE_NODE_STEP = 10.0
+_SAMPLES_PER_SINGLE_STEP = 4   # Hermite samples per fixed step of the single node (every 2.5 s), for the extremes
 
 
 # ------------------------------------------------------------------ the result
@@ -200,6 +210,18 @@ class HeaterSizing:
 
 # ------------------------------------------------------------------ one orbit, event driven
 
+def _series(nu, cosine, sine):
+    """Σ_k (``cosine[k]`` cos kν + ``sine[k]`` sin kν) at the anomalies ``nu`` (rad, an
+    array), by Horner's scheme in e^{iν}: what cos(kν) @ cosine + sin(kν) @ sine gives
+    (to rounding, |e^{iν}| = 1), without a cosine and a sine per term and anomaly."""
+    z = np.exp(1j * np.asarray(nu, dtype=float))
+    terms = np.asarray(cosine, dtype=float) - 1j * np.asarray(sine, dtype=float)
+    total = np.full(z.shape, terms[-1])
+    for term in terms[-2::-1]:
+        total = total * z + term
+    return total.real
+
+
 class _Thermostat:
     """The network's equations with an on/off heater on node ``index``, integrated over
     one orbit with event detection (see the module docstring)."""
@@ -215,6 +237,7 @@ class _Thermostat:
         self.pieces = np.arange(len(breakpoints) - 1)
         self.solar, self.cosine, self.sine, self.constant, self.called = self._tables()
         self.harmonics = np.arange(self.cosine.shape[1])
+        self._steps = None             # the single node's fixed steps and loads (_grid), once needed
 
     def _tables(self):
         """Each node's heat as coefficients, so that one call evaluates all nodes: the
@@ -269,9 +292,23 @@ class _Thermostat:
             return False
         return on
 
+    def node_heat(self, times, piece):
+        """Q + P of the heated node alone (without the heater) at the ``times`` (s, an
+        array) on ``piece``, W: :meth:`heat` for many instants at once."""
+        i = self.index
+        nu = self.omega * np.asarray(times, dtype=float)
+        c = self.solar[piece, i]
+        q = c[0] + c[1] * np.cos(nu) + c[2] * np.sin(nu) + _series(nu, self.cosine[i], self.sine[i]) + self.constant[i]
+        for j, power in self.called:
+            if j == i:
+                q = q + np.asarray(power_at(power, nu), dtype=float)
+        return q
+
     def orbit(self, y, on, record=False):
         """One orbit from T(0) = ``y`` with the heater ``on``: T(P), u(P), the time ON
         (s), the switches ON, and (``record``) the samples (times, temperatures, states)."""
+        if len(self.capacity) == 1:
+            return self._single_orbit(y, on, record)
         y = np.array(y, dtype=float)
         on = self.switched(y, on)
         on_time, switches = 0.0, 0
@@ -326,6 +363,107 @@ class _Thermostat:
                         states.append(np.array([on]))
         samples = (np.concatenate(times), np.concatenate(temps), np.concatenate(states)) if record else None
         return y, on, on_time, switches, samples
+
+    def _grid(self):
+        """The single node's fixed steps, piece by piece: [(times, Q at the steps' ends and
+        midpoints (2n + 1,), W)], computed once for every orbit of this model."""
+        if self._steps is None:
+            self._steps = []
+            for piece, a, b in zip(self.pieces, self.edges[:-1], self.edges[1:]):
+                n = max(1, int(np.ceil((b - a) / SINGLE_NODE_STEP)))
+                half = np.linspace(a, b, 2 * n + 1)
+                self._steps.append((half[::2].tolist(), self.node_heat(half, piece).tolist()))
+        return self._steps
+
+    def _single_orbit(self, y, on, record):
+        """:meth:`orbit` for a single node (N = 1), C dT/dt = Q(t) + P_h u − e T⁴ − g T
+        (e = σ(εA) + σ L_R, g = L_G, both 0 for a node on its own): not stiff (its time
+        constant is of the order of the orbit), so integrated by the classical
+        fourth-order Runge–Kutta on fixed steps of about SINGLE_NODE_STEP in each piece
+        (Q at the steps' ends and midpoints computed once for every orbit), each switch
+        found inside its step by a root find on the step's length (brentq, to 1e-9 s)
+        and the rest of that step taken from it; the samples are the steps' ends and
+        cubic Hermite points between them."""
+        temp = float(np.asarray(y, dtype=float).reshape(-1)[0])
+        on = first = self.switched(np.array([temp]), on)
+        start = temp
+        capacity = float(self.capacity[0])
+        e = float(self.emission[0] + self.lap_r[0, 0])
+        g = float(self.lap_g[0, 0])
+        on_at, off_at, rating = self.on_at, self.off_at, self.rating
+        on_time, switches = 0.0, 0
+        steps = []                      # (t0, s, T0, T1, Q(t0), Q(t0 + s), on, a switch at t0)
+
+        def advance(temp0, s, q0, qm, q1, heater):
+            k1 = (q0 + heater - e * temp0**4 - g * temp0) / capacity
+            y2 = temp0 + 0.5 * s * k1
+            k2 = (qm + heater - e * y2**4 - g * y2) / capacity
+            y3 = temp0 + 0.5 * s * k2
+            k3 = (qm + heater - e * y3**4 - g * y3) / capacity
+            y4 = temp0 + s * k3
+            k4 = (q1 + heater - e * y4**4 - g * y4) / capacity
+            return temp0 + s * (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0
+
+        for piece, (times, q) in zip(self.pieces, self._grid()):
+            t0, q0, switched_at = times[0], q[0], False
+            j, n = 0, len(times) - 1
+            while j < n:
+                t1, q1 = times[j + 1], q[2 * j + 2]
+                s = t1 - t0
+                qm = q[2 * j + 1] if t0 == times[j] else float(self.node_heat([t0 + 0.5 * s], piece)[0])
+                heater = rating if on else 0.0
+                temp0 = temp
+                end = advance(temp0, s, q0, qm, q1, heater)
+                level = off_at if on else on_at
+                if (end > level) if on else (end < level):
+                    def miss(length, t0=t0, temp0=temp0, q0=q0, heater=heater, level=level, piece=piece):
+                        qm, q1 = self.node_heat([t0 + 0.5 * length, t0 + length], piece)
+                        return advance(temp0, length, q0, qm, q1, heater) - level
+
+                    length = brentq(miss, 0.0, s, xtol=1e-9)
+                    qm, q_end = self.node_heat([t0 + 0.5 * length, t0 + length], piece)
+                    end = advance(temp0, length, q0, qm, q_end, heater)
+                    if record:
+                        steps.append((t0, length, temp0, end, q0, float(q_end), on, switched_at))
+                    if on:
+                        on_time += length
+                    t0, q0, temp, switched_at = t0 + length, float(q_end), end, True
+                    on = not on
+                    switches += on
+                    if switches > MAX_SWITCHES:
+                        raise ValueError(f"hysteresis = {off_at - on_at:.6g} K makes the thermostat switch "
+                                         f"on more than {MAX_SWITCHES} times an orbit (it chatters): widen it")
+                    continue
+                if record:
+                    steps.append((t0, s, temp0, end, q0, q1, on, switched_at))
+                if on:
+                    on_time += s
+                temp, switched_at = end, False
+                j += 1
+                t0, q0 = times[j], q[2 * j]
+        samples = self._single_samples(steps, start, first) if record else None
+        return np.array([temp]), on, on_time, switches, samples
+
+    def _single_samples(self, steps, start, first):
+        """The single node's samples (times, temperatures (times, 1), states) from its
+        steps: T(0), then for each step its start again after a switch (the other
+        state) and _SAMPLES_PER_SINGLE_STEP cubic Hermite points up to its end."""
+        t0, s, a, b, qa, qb, on, after = (np.array(c) for c in zip(*steps))
+        heater = np.where(on, self.rating, 0.0)
+        capacity, e, g = float(self.capacity[0]), float(self.emission[0] + self.lap_r[0, 0]), float(self.lap_g[0, 0])
+        fa = (qa + heater - e * a**4 - g * a) / capacity
+        fb = (qb + heater - e * b**4 - g * b) / capacity
+        theta = np.arange(1, _SAMPLES_PER_SINGLE_STEP + 1) / _SAMPLES_PER_SINGLE_STEP
+        h00, h10 = 2 * theta**3 - 3 * theta**2 + 1, theta**3 - 2 * theta**2 + theta
+        h01, h11 = -2 * theta**3 + 3 * theta**2, theta**3 - theta**2
+        inner = (np.outer(a, h00) + np.outer(s * fa, h10) + np.outer(b, h01) + np.outer(s * fb, h11))
+        times = np.column_stack([t0, t0[:, None] + s[:, None] * theta])
+        temps = np.column_stack([a, inner])
+        keep = np.ones(times.shape, dtype=bool)
+        keep[:, 0] = after.astype(bool)
+        states = np.repeat(on.astype(bool)[:, None], times.shape[1], axis=1)
+        return (np.concatenate([[0.0], times[keep]]), np.concatenate([[start], temps[keep]])[:, None],
+                np.concatenate([[first], states[keep]]))
 
 
 def _shoot(model, y, on, jacobian=None, limit=MAX_ORBITS):
@@ -500,9 +638,12 @@ def _single_node_network(spacecraft, radius, beta, environment, attitude, intern
 
 def _minimum_load(total):
     """min over the orbit of the single node's Q(t) (W), piece by piece (one-sided at
-    the jumps): sampled at 20 per degree, then polished by a bounded minimisation."""
+    the jumps): sampled at 20 per degree (its series summed by :func:`_series`), then
+    polished by a bounded minimisation."""
     nu, piece = total.sampled_pieces(samples_per_degree=20)
-    q = total(nu, piece)
+    q = total.solar(nu, piece) + _series(nu, total.albedo_cosine, total.albedo_sine) + total.earth_ir   # Q(nu)
+    if total.earth_ir_cosine is not None:
+        q = q + _series(nu, total.earth_ir_cosine, total.earth_ir_sine)
     j = int(np.argmin(q))
     lo, hi = nu[max(j - 1, 0)], nu[min(j + 1, len(nu) - 1)]
     if piece[max(j - 1, 0)] != piece[j]:
