@@ -178,3 +178,19 @@ def test_the_no_sun_note_keeps_to_three_faces_a_line():
     note = explorer.live.note.get_label()
     assert note.startswith("no direct sun:\n") and all(line.count(",") <= 3 for line in note.splitlines())
     assert note.count(",") == 4                       # five faces dark at β = 90°: the left one lit
+
+
+def test_a_one_kilometre_altitude_step_shows_in_the_readout():
+    """The altitude slider moves by 1 km, which shifts the eclipse band by less than a
+    pixel: the readout gives the period and the eclipse in seconds to the tenth, so the
+    step shows (P = 2π √(R³/μ) grows by dP/dR = 3P / 2R, about 1.3 s per km at 732 km)."""
+    from cubesat_thermal.widgets.solar import SolarExplorer
+
+    explorer = SolarExplorer(draw=False)
+    before = explorer.message.value
+    period = explorer.state["period"]
+    explorer.step(altitude=explorer.controls["altitude"].value + 1.0)
+    assert explorer.message.value != before
+    radius = explorer.state["radius"] - 0.5e3                       # halfway through the step
+    assert explorer.state["period"] - period == pytest.approx(1.5 * period / radius * 1e3, rel=1e-3)
+    assert f"({explorer.state['period']:.1f} s" in explorer.message.value

@@ -115,9 +115,10 @@ class SolarExplorer(Explorer):
         if state["eclipse"] is None:
             shadow = f"no eclipse (|β| ≥ ξ = {xi:.1f}°)"
         else:
-            shadow = (f"eclipse {minutes(state['eclipse_duration']):.1f} min of P = "
-                      f"{minutes(state['period']):.1f} min "
-                      f"({100 * state['eclipse_duration'] / state['period']:.0f} %)")
+            # in seconds too, to the tenth: a 1 km step of the altitude moves P by 1.3 s
+            shadow = (f"eclipse {minutes(state['eclipse_duration']):.1f} min "
+                      f"({state['eclipse_duration']:.1f} s) of P = {minutes(state['period']):.1f} min "
+                      f"({state['period']:.1f} s, {100 * state['eclipse_duration'] / state['period']:.0f} %)")
         return (f"α<sub>avg</sub> = {state['alpha_avg']:.3f} on the cell faces (Eq 7) &nbsp;|&nbsp; "
                 f"orbit-mean Q<sub>S</sub> = <b>{state['mean']:.2f} W</b> &nbsp;|&nbsp; "
                 f"max Q<sub>S</sub> = <b>{state['max']:.2f} W</b> at ν = {np.degrees(state['nu_max']):.1f}° "
