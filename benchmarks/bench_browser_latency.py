@@ -74,6 +74,9 @@ def measure_control(server, kernel, root, k, kind, steps):
     last = L.explorer_timings(server, kernel)
     state["seq"] = last[-1]["seq"] if last else 0
     row = {"px": [], "compute": [], "draw": [], "encode": [], "full": 0, "answers": [], "refreshes": []}
+    if L.disabled(root, k):                 # inert in the present state of another control
+        row["answers"].append("disabled")
+        return row, state
     for i in range(steps + 1):
         lat = _measured_step(server, kernel, root, k, kind, state)
         if not i:

@@ -366,15 +366,11 @@ def explorer_timings(lab, kernel, after=0):
 
 # --- every control of an explorer ------------------------------------------------------
 
-#: The controls of an explorer a student can move, in page order: slider handles,
-#: dropdowns, toggle buttons, check boxes, number and date fields. A disabled control
-#: cannot be moved and is left out: the end-of-life box of a finish without end-of-life
-#: values, or a slider that the present state of another control makes inert (the LTAN
-#: of an inclined orbit).
-CONTROLS = (".widget-slider .noUi-target:not([disabled]) .noUi-handle, .widget-dropdown select:not(:disabled), "
-            ".widget-toggle-buttons, "
-            ".widget-checkbox input[type=checkbox]:not(:disabled), .widget-text input, "
-            ".widget-datepicker input")
+#: The controls of an explorer, in page order: slider handles, dropdowns, toggle buttons,
+#: check boxes, number and date fields, disabled ones too (so that a control's index
+#: stays its own while others are disabled and enabled): see :func:`disabled`.
+CONTROLS = (".widget-slider .noUi-handle, .widget-dropdown select, .widget-toggle-buttons, "
+            ".widget-checkbox input[type=checkbox], .widget-text input, .widget-datepicker input")
 
 _CONTROLS_JS = """(r, sel) => Array.from(r.querySelectorAll(sel)).map(el => {
     const kind = el.classList.contains('noUi-handle') ? 'slider'
@@ -421,6 +417,21 @@ ARM = """(root) => {
 _DONE = """(wait) => { const l = window.__latency; if (!l || l.t0 === null) return false;
     if (l.painted !== null) return true;
     return l.text !== null && l.dom === null && performance.now() - l.t0 - l.text > wait; }"""
+
+
+_DISABLED_JS = """el => { const slider = el.closest('.noUi-target');
+    if (slider) return slider.hasAttribute('disabled');
+    const buttons = el.querySelectorAll('button');
+    if (buttons.length) return Array.from(buttons).every(b => b.disabled);
+    return el.disabled === true; }"""
+
+
+def disabled(root, k):
+    """Whether control ``k`` of the explorer ``root`` is disabled now (a student cannot
+    move it): the end-of-life box of a finish without end-of-life values, or a slider
+    the present state of another control makes inert (chapter 12's LTAN on an inclined
+    orbit)."""
+    return bool(root.locator(CONTROLS).nth(k).evaluate(_DISABLED_JS))
 
 
 def controls(root):

@@ -61,6 +61,9 @@ def _step_shows_a_change(lab, kernel, root, k, kind):
     Returns (what broke or None, why nothing changed or None): a control is quiet when
     neither step made the kernel refresh and nothing changed on the page."""
     state = {}
+    if L.disabled(root, k):        # inert in the present state of another control: cannot be moved
+        print(f"control {k} ({kind}) disabled when its turn came: not stepped")
+        return None, None
     last = L.explorer_timings(lab, kernel)
     seq = last[-1]["seq"] if last else 0
     tries, refreshed = [], 0
