@@ -68,11 +68,12 @@ def test_one_single_node_in_the_orbit_and_year_panels():
     assert s["single_heat_capacity"] == pytest.approx(460.8 + 10.0, abs=1e-12)
     orbit_single = ct.periodic_temperature(ct.libertad2(), R, 0.0, 470.8)
     assert s["single"].t_min == pytest.approx(orbit_single.t_min, abs=1e-9)
-    # The year's sweep at β = 0 is the orbit panels' single node (the explorer's β is 0).
+    # The year's sweep (over the β the mission visits) is of the same single node.
     sweep = s["single_year"].sweep
-    assert sweep.beta[0] == 0.0
-    assert sweep.t_min[0] == pytest.approx(s["single"].t_min, abs=1e-6)
-    assert sweep.t_max[0] == pytest.approx(s["single"].t_max, abs=1e-6)
+    at = ct.periodic_temperature(ct.libertad2(), R, sweep.beta[0], 470.8)
+    assert sweep.beta[0] == pytest.approx(np.radians(18.5), abs=np.radians(0.5))
+    assert sweep.t_min[0] == pytest.approx(at.t_min, abs=1e-6)
+    assert sweep.t_max[0] == pytest.approx(at.t_max, abs=1e-6)
     assert e.single_year is s["single_year"]
 
 

@@ -295,7 +295,7 @@ def _times_vector(m, v):
     return (m @ v[..., None])[..., 0]
 
 
-def radau_collocation(h, q, capacity, emission, lap_g, lap_r, guess, tolerance=1e-9, max_iterations=40):
+def radau_collocation(h, q, capacity, emission, lap_g, lap_r, guess, tolerance=1e-9, max_iterations=40, start=None):
     """Periodic Radau IIA collocation of the network equations by Newton's method.
 
     ``h`` (..., n) step lengths, s; ``q`` (..., n, 3, N) the absorbed and dissipated
@@ -304,27 +304,42 @@ def radau_collocation(h, q, capacity, emission, lap_g, lap_r, guess, tolerance=1
     Unknowns: the step-start temperatures x_k and the stage temperatures Y_kj (j = 1, 2,
     3; Y_k3 = x_{k+1}), with Y_kj = x_k + h Σ_i a_ji f(Y_ki, Q_ki). Linearised, each step's
     3N stage equations give δY_k = P_k δx_k + p_k (a batched 3N × 3N solve), so
-    δx_{k+1} = P_k3 δx_k + p_k3: a periodic affine recurrence in N-vectors. Returns x
-    (..., n, N) and the stages (..., n, 3, N), K."""
+    δx_{k+1} = P_k3 δx_k + p_k3: a periodic affine recurrence in N-vectors.
+
+    ``start`` (optional) the Newton iteration's first iterate instead of ``guess``: a
+    pair (x, stages) of those shapes, typically an earlier solution of a nearby problem
+    on the same steps (a warm start: the same periodic state to ``tolerance``, in fewer
+    iterations); ignored when its shapes do not match. Returns x (..., n, N) and the
+    stages (..., n, 3, N), K."""
     shape, n = h.shape, q.shape[-1]
-    guess = np.asarray(guess, dtype=float)
-    if guess.shape[-1:] != (n,) or guess.ndim != len(shape):
-        guess = np.broadcast_to(guess[..., None], shape[:-1] + (n,))
-    x = np.broadcast_to(guess[..., None, :], shape + (n,)).copy()
-    stages = np.broadcast_to(x[..., None, :], shape + (3, n)).copy()
+    if start is not None and np.shape(start[0]) == shape + (n,) and np.shape(start[1]) == shape + (3, n):
+        x = np.array(start[0], dtype=float)
+        stages = np.array(start[1], dtype=float)
+        stages[..., 2, :] = periodic_next(x, axis=-2)                    # stage 3 is x_{k+1}
+    else:
+        guess = np.asarray(guess, dtype=float)
+        if guess.shape[-1:] != (n,) or guess.ndim != len(shape):
+            guess = np.broadcast_to(guess[..., None], shape[:-1] + (n,))
+        x = np.broadcast_to(guess[..., None, :], shape + (n,)).copy()
+        stages = np.broadcast_to(x[..., None, :], shape + (3, n)).copy()
     hh = h[..., None, None]
-    eye = np.eye(3 * n)
-    lift = np.tile(np.eye(n), (3, 1))                                   # (3N, N): [I; I; I]
+    h_m = -h[..., None, None, None, None]
+    diagonal = np.arange(3 * n)
+    # The right-hand sides: [I; I; I] (3N, N), the gains of δx_k, then the residual.
+    rhs = np.zeros(shape + (3 * n, n + 1))
+    rhs[..., :, :n] = np.tile(np.eye(n), (3, 1))
+    # a_ji per block (j, i) of the 3N × 3N matrix, spread over its N × N nodes.
+    a_blocks = RADAU_MATRIX[:, None, :, None]                             # (3, 1, 3, 1)
     previous = np.inf
     for _ in range(max_iterations):
         f = network_rates(stages, q, capacity, emission, lap_g, lap_r)      # (..., n, 3, N)
         residual = stages - x[..., None, :] - hh * _radau_combination(f)
         jac = network_jacobian(stages, capacity, emission, lap_g, lap_r)    # (..., n, 3, N, N)
         # M = I − h (a_ji J_i) as a 3N × 3N block matrix, rows (j, node), columns (i, node).
-        blocks = RADAU_MATRIX[:, :, None, None] * jac[..., None, :, :, :]   # (..., n, 3, 3, N, N)
-        m = eye - h[..., None, None] * np.swapaxes(blocks, -3, -2).reshape(shape + (3 * n, 3 * n))
-        rhs = np.concatenate([np.broadcast_to(lift, shape + (3 * n, n)), -residual.reshape(shape + (3 * n, 1))],
-                             axis=-1)
+        m = h_m * (a_blocks * np.swapaxes(jac, -3, -2)[..., None, :, :, :])  # (..., n, 3, N, 3, N)
+        m = m.reshape(shape + (3 * n, 3 * n))
+        m[..., diagonal, diagonal] += 1.0
+        rhs[..., n] = -residual.reshape(shape + (3 * n,))
         solved = np.linalg.solve(m, rhs)                                  # (..., n, 3N, N + 1)
         gain, offset = solved[..., :n], solved[..., n]
         dx = periodic_affine_recurrence(gain[..., 2 * n:, :], offset[..., 2 * n:])

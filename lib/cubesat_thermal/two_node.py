@@ -75,6 +75,8 @@ from .collocation import (
     PERIODIC_STEPS,
     check_steps,
     cubic_extremes,
+    hermite_extremes,
+    hermite_simpson,
     locate_step,
     refined_steps,
     step_grid,
@@ -82,6 +84,7 @@ from .collocation import (
 from .constants import TWO_PI
 from .environment import PAPER, valid_environment
 from .network import (
+    CUBIC,
     RADAU_NODES,
     coupling_matrices,
     cubic_coefficients,
@@ -102,9 +105,17 @@ from .power import (
     scaled_load,
     shunt_fraction,
 )
-from .seasons import beta_angle, beta_grid, bracketing_grid, check_days, check_grid_step, sweep_at_beta
+from .seasons import (
+    YearlyExtremes,
+    beta_angle,
+    beta_grid,
+    bracketing_grid,
+    check_days,
+    check_grid_step,
+    sweep_at_beta,
+)
 from .spacecraft import Spacecraft, check_spacecraft
-from .thermal import equilibrium_temperature
+from .thermal import TemperatureExtremes, equilibrium_temperature, linear_time_constant
 
 __all__ = ["TwoNodeTemperature", "TwoNodeExtremes", "TwoNodeYear", "TwoNodeYearlyExtremes", "two_node_periodic",
            "two_node_extremes_vs_beta", "two_node_year", "two_node_yearly_extremes", "shell_area"]
@@ -176,11 +187,36 @@ def _cubic_extremes(coefficients):
     return cubic_extremes(np.moveaxis(coefficients, -1, -3))
 
 
-def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=None):
+def _points(coefficients):
+    """The step-start temperatures (..., n, 2) and the stages (..., n, 3, 2) of the
+    collocation cubics ``coefficients`` (..., n, 4, 2): the cubics at s = 0, c1, c2, 1
+    (the inverse of :func:`~cubesat_thermal.network.cubic_coefficients`)."""
+    points = np.einsum("jm,...mc->...jc", _VANDER, coefficients)
+    return points[..., 0, :], points[..., 1:, :]
+
+
+#: The cubic's powers s^m at s = 0 and the Radau nodes: points = _VANDER @ coefficients.
+_VANDER = np.linalg.inv(CUBIC)
+
+
+def _warm_start(initial, name, kinds):
+    """The collocation cubics (..., n, 4, 2) of ``initial`` (None, or one of ``kinds``,
+    an earlier result to start Newton's method from), checked."""
+    if initial is None:
+        return None
+    if not isinstance(initial, kinds):
+        raise ValueError(f"{name} must be None or an earlier {' or '.join(c.__name__ for c in kinds)} "
+                         f"to start from, got {type(initial).__name__}")
+    return initial.coefficients
+
+
+def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=None, initial=None):
     """Collocate every load (one per β) at once, with the components dissipating
     ``powers`` (see :func:`_stage_arrays`); ``stage_cache`` (a dict, or None) keeps the
     stage arrays of these loads and powers per step count, which do not depend on the
-    parameters. Returns the step starts and lengths (B, n)
+    parameters; ``initial`` (None, or the collocation cubics (B, n, 4, 2) of an earlier
+    solve) the warm start of Newton's method, used when its steps are these (else the
+    solve starts from T0). Returns the step starts and lengths (B, n)
     rad and s, the step-start temperatures (B, n, 2), the stages (B, n, 3, 2), Q0 (B,),
     T0 (B,) and the orbit-mean internal power (B,), W."""
     c_s, c_c, g, r = parameters
@@ -202,7 +238,9 @@ def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=No
         start, width, q, p = stage_cache[steps]
     h = width / omega
     capacity, lap_g, lap_r = coupling_matrices(shell_and_components(*parameters))
-    x, stages = radau_collocation(h, np.stack([q, p], axis=-1), capacity, np.array([sa, 0.0]), lap_g, lap_r, t0)
+    start_from = None if initial is None or np.shape(initial)[:-2] != h.shape else _points(initial)
+    x, stages = radau_collocation(h, np.stack([q, p], axis=-1), capacity, np.array([sa, 0.0]), lap_g, lap_r, t0,
+                                  start=start_from)
     if powers is not None:                   # the mean the collocation integrates
         p0 = radau_mean(h, p, period)
         t0 = equilibrium_temperature(q0 + p0, effective_area)
@@ -312,7 +350,7 @@ def _check_common(spacecraft, radius, parameters, environment, steps):
 
 def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_heat_capacity, conductance,
                       radiative_coupling, *, steps=PERIODIC_STEPS, environment=PAPER, heat_load=None,
-                      internal_power=0.0, attitude="nadir"):
+                      internal_power=0.0, attitude="nadir", initial=None):
     """The periodic temperatures of the shell and of the components over one orbit.
 
     ``spacecraft`` a :class:`~cubesat_thermal.spacecraft.Spacecraft` (its faces make the
@@ -329,7 +367,10 @@ def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_h
     or "tumbling" (:mod:`~cubesat_thermal.attitude`). ``heat_load`` may pass the
     :func:`~cubesat_thermal.orbit_load.orbit_heat_load` of this spacecraft, radius and β
     (and environment and attitude) to reuse (the explorer does; it is checked against
-    them). Returns a
+    them). ``initial`` may pass an earlier :class:`TwoNodeTemperature` of the same orbit
+    to start Newton's method from (a warm start, as an explorer moving one slider does:
+    the same periodic state to the solver's tolerance, 1e-9 K, in fewer iterations; it
+    is used only when its steps are the ones this solve takes). Returns a
     :class:`TwoNodeTemperature` (K, s, W). With G → ∞ both temperatures tend to
     :func:`~cubesat_thermal.thermal.periodic_temperature` with C = C_s + C_c.
     """
@@ -338,6 +379,7 @@ def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_h
         environment, steps)
     beta = check_single_beta(beta)
     power = check_internal_power(internal_power, allow_callable=True)
+    initial = _warm_start(initial, "initial", (TwoNodeTemperature,))
     geometry = None
     if heat_load is None or power.kind in (HARVESTED, HARVESTED_MEAN) or not power.is_zero:
         geometry = load_geometry(spacecraft, radius, beta, ALBEDO_SAMPLES, environment,
@@ -347,7 +389,8 @@ def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_h
     (heat_load,) = _check_loads([heat_load], spacecraft, radius, [beta], "heat_load")
     (heat_load,) = _split_load(internal_power, [geometry], [heat_load], spacecraft, allow_callable=True)
     powers = _internal_powers(internal_power, [geometry], spacecraft, allow_callable=True)
-    start, width, h, x, stages, q0, t0, p0 = _solve([heat_load], spacecraft.a_eff, parameters, steps, powers)
+    start, width, h, x, stages, q0, t0, p0 = _solve([heat_load], spacecraft.a_eff, parameters, steps, powers,
+                                                    initial=None if initial is None else initial[None])
     start, h, x, stages = start[0], h[0], x[0], stages[0]
     omega, period = heat_load.mean_motion, heat_load.period
     coefficients = cubic_coefficients(x, stages)
@@ -372,7 +415,8 @@ def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_h
 class TwoNodeExtremes:
     """The extremes of both nodes against ``beta`` (rad), K, each of shape (n_β,):
     ``shell_t_min``, ``shell_t_max``, ``component_t_min``, ``component_t_max``; and the
-    components' time average ``component_mean``."""
+    components' time average ``component_mean``; ``coefficients`` (n_β, n, 4, 2) each
+    step's collocation cubic, K (a warm start for :meth:`TwoNodeYear.extremes`)."""
 
     beta: np.ndarray
     shell_t_min: np.ndarray
@@ -380,16 +424,19 @@ class TwoNodeExtremes:
     component_t_min: np.ndarray
     component_t_max: np.ndarray
     component_mean: np.ndarray
+    coefficients: np.ndarray = field(default=None, repr=False, compare=False)
 
 
-def _sweep(loads, betas, effective_area, parameters, steps, powers=None, stage_cache=None):
-    _, _, h, x, stages, _, _, _ = _solve(loads, effective_area, parameters, steps, powers, stage_cache)
+def _sweep(loads, betas, effective_area, parameters, steps, powers=None, stage_cache=None, initial=None):
+    _, _, h, x, stages, _, _, _ = _solve(loads, effective_area, parameters, steps, powers, stage_cache, initial)
     period = loads[0].period
-    lows, highs = _cubic_extremes(cubic_coefficients(x, stages))            # (B, 2)
+    coefficients = cubic_coefficients(x, stages)
+    lows, highs = _cubic_extremes(coefficients)                              # (B, 2)
     lows, highs = lows.T, highs.T
     mean = radau_mean(h, stages[..., 1], period)
     return TwoNodeExtremes(beta=np.array(betas, dtype=float), shell_t_min=lows[0], shell_t_max=highs[0],
-                           component_t_min=lows[1], component_t_max=highs[1], component_mean=mean)
+                           component_t_min=lows[1], component_t_max=highs[1], component_mean=mean,
+                           coefficients=coefficients)
 
 
 def two_node_extremes_vs_beta(spacecraft, radius, betas, shell_heat_capacity, component_heat_capacity, conductance,
@@ -434,6 +481,11 @@ class TwoNodeYearlyExtremes:
     shell_t_max: np.ndarray
     sweep: TwoNodeExtremes
 
+    @property
+    def coefficients(self):
+        """The collocation cubics of the sweep, (n_β, n, 4, 2) K (see :class:`TwoNodeExtremes`)."""
+        return self.sweep.coefficients
+
 
 @dataclass(frozen=True)
 class TwoNodeYear:
@@ -443,7 +495,9 @@ class TwoNodeYear:
     dissipate at each (``powers``, None for none; see :func:`two_node_year`). The loads
     depend on the surface optics and the orbit but not on the insulation, so
     :meth:`extremes` can be called for many couplings at the cost of the collocation
-    alone (the loads at the collocation nodes are kept after the first call)."""
+    alone (the loads at the collocation nodes are kept after the first call).
+    :meth:`single_node_extremes` gives the single node's yearly extremes from the same
+    loads."""
 
     spacecraft: Spacecraft
     radius: float
@@ -454,15 +508,19 @@ class TwoNodeYear:
     powers: tuple = None
     signed: bool = False
     _stages: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    _single_stages: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def extremes(self, shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling, *,
-                 steps=PERIODIC_STEPS):
+                 steps=PERIODIC_STEPS, initial=None):
         """The :class:`TwoNodeYearlyExtremes` for these capacities and couplings: the sweep
         over ``grid`` read at |β(t)| (at β(t) itself when ``signed``: a box whose two
-        sides differ) by linear interpolation."""
+        sides differ) by linear interpolation. ``initial`` may pass an earlier result of
+        this year (a :class:`TwoNodeYearlyExtremes`) to start Newton's method from, as
+        for :func:`two_node_periodic` (the same extremes to the solver's tolerance)."""
         parameters = _check_parameters(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
+        initial = _warm_start(initial, "initial", (TwoNodeYearlyExtremes, TwoNodeExtremes))
         sweep = _sweep(self.loads, self.grid, self.spacecraft.a_eff, parameters, check_steps(steps),
-                       None if self.powers is None else list(self.powers), self._stages)
+                       None if self.powers is None else list(self.powers), self._stages, initial)
 
         def read(values):
             return sweep_at_beta(self.grid, values, self.beta, self.signed)
@@ -471,6 +529,49 @@ class TwoNodeYear:
             days=self.days, beta=self.beta, component_t_min=read(sweep.component_t_min),
             component_t_max=read(sweep.component_t_max), shell_t_min=read(sweep.shell_t_min),
             shell_t_max=read(sweep.shell_t_max), sweep=sweep)
+
+    def single_node_extremes(self, heat_capacity=k.HEAT_CAPACITY, *, steps=PERIODIC_STEPS):
+        """The single node's yearly extremes over this mission, a
+        :class:`~cubesat_thermal.seasons.YearlyExtremes` (K): one node of heat capacity
+        ``heat_capacity`` (J/K; C_s + C_c to compare with the two nodes) that absorbs the
+        shell's loads and dissipates the components' power, collocated as
+        :func:`~cubesat_thermal.thermal.periodic_temperature` collocates it
+        (Hermite–Simpson, on the steps it takes) at the points of ``grid``, from the loads
+        kept here, and read at β(t) as :meth:`extremes` reads. The same extremes as
+        :func:`~cubesat_thermal.seasons.yearly_extremes` for the same spacecraft, mission
+        and power, to the collocation's Newton tolerance, on the same steps (a heat
+        capacity small enough to need more than ``steps`` is refined here for the β of
+        ``grid`` alone, and may differ from a sweep of every β by the collocation's
+        error, 1e-6 K at 50 J/K); the loads at the collocation
+        nodes are kept per step count, so a new heat capacity costs the collocation
+        alone. ``sweep`` holds the extremes on ``grid``."""
+        heat_capacity = scalar("heat_capacity", heat_capacity, 0.0, np.inf, low_open=True, high_open=True,
+                               unit="J/K")
+        steps = check_steps(steps)
+        powers = [0.0] * len(self.loads) if self.powers is None else list(self.powers)
+        area = self.spacecraft.a_eff
+        q0 = np.array([load.mean for load in self.loads])
+        t0 = equilibrium_temperature(q0 + np.array([power_mean(p) for p in powers]), area)
+        period = self.loads[0].period
+        tau = linear_time_constant(heat_capacity, area, float(np.min(t0)))
+        steps = refined_steps(steps, period, tau, f"radius {self.radius:g} m and heat_capacity {heat_capacity:g} J/K")
+        if steps not in self._single_stages:
+            h, q = [], []
+            for load, power in zip(self.loads, powers):
+                start, width, piece = step_grid(load.breakpoints, steps)
+                nu = np.stack([start, start + 0.5 * width, np.append(start[1:], TWO_PI)])  # starts, middles, ends
+                q.append(load(nu, piece) + power_at(power, nu, piece))
+                h.append(width / load.mean_motion)
+            self._single_stages[steps] = np.array(h), np.array(q)
+        h, q = self._single_stages[steps]
+        sigma_area = np.full(len(self.loads), k.STEFAN_BOLTZMANN * area)
+        t, _, fs, fe = hermite_simpson(h, q[:, 0], q[:, 1], q[:, 2], sigma_area,
+                                       np.full(len(self.loads), heat_capacity), t0)
+        t_min, t_max = hermite_extremes(t, fs, fe, h)
+        return YearlyExtremes(days=self.days, beta=self.beta,
+                              t_min=sweep_at_beta(self.grid, t_min, self.beta, self.signed),
+                              t_max=sweep_at_beta(self.grid, t_max, self.beta, self.signed),
+                              sweep=TemperatureExtremes(beta=self.grid.copy(), t_min=t_min, t_max=t_max))
 
 
 def two_node_year(spacecraft, orbit, launch, days, *, beta_step=np.radians(0.5), environment=PAPER,

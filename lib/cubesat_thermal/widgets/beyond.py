@@ -10,6 +10,7 @@
 'seed must be a non-negative integer, a numpy Generator or None, got -1'
 """
 
+import dataclasses
 import datetime as _dt
 import functools
 import html
@@ -203,10 +204,12 @@ class InsulationExplorer(Explorer):
 
     The heat loads (one orbit, and the β grid of the year) do not depend on the
     insulation: they are computed once (the year once per power option, on first use),
-    and each change of the couplings costs the collocation alone. The single node, over
-    the orbit and over the year, has the two nodes' total heat capacity C_s + C_c
-    (``single_heat_capacity`` J/K; a new C_c sweeps its year again, a fraction of a
-    second). ``state`` (SI):
+    and each change of the couplings costs the collocation alone, started from the
+    periodic state of the last change (a warm start: the same state to the solver's
+    tolerance in fewer Newton iterations). The single node, over the orbit and over the
+    year, has the two nodes' total heat capacity C_s + C_c (``single_heat_capacity``
+    J/K; a new C_c collocates its year again on the kept loads,
+    :meth:`~cubesat_thermal.two_node.TwoNodeYear.single_node_extremes`). ``state`` (SI):
     ``orbit`` (a TwoNodeTemperature), ``year`` (TwoNodeYearlyExtremes),
     ``internal_power`` (the option), ``power`` W (the orbit-mean dissipation at
     ``beta``), ``component_swing`` K, ``component_t_min_year`` and
@@ -228,6 +231,7 @@ class InsulationExplorer(Explorer):
         self.orbit_power = {0.0: 0.0,
                             HARVESTED_MEAN: orbit_mean_harvested_power(self.spacecraft, k.ORBIT_RADIUS, self.beta)}
         self._years, self._single_years, self._singles, self._states = {}, {}, {}, {}
+        self._last = {}                    # per power option: the last orbit and year solved (warm starts)
         self.half_eclipse = np.degrees(eclipse_half_arc(k.ORBIT_RADIUS, self.beta))
         values = [value for _, value in self.POWER_OPTIONS]
         if internal_power not in values:
@@ -254,8 +258,7 @@ class InsulationExplorer(Explorer):
         if key not in self._single_years:
             if len(self._single_years) >= 256:
                 self._single_years.clear()
-            self._single_years[key] = yearly_extremes(self.spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS,
-                                                      heat_capacity=heat_capacity, internal_power=internal_power)
+            self._single_years[key] = self._years[internal_power].single_node_extremes(heat_capacity)
         return self._years[internal_power], self._single_years[key]
 
     def _single(self, heat_capacity, power):
@@ -299,12 +302,16 @@ class InsulationExplorer(Explorer):
     def _compute(self, conductance, radiative_coupling, component_heat_capacity, internal_power):
         args = (self.shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
         power = self.orbit_power[internal_power]
+        last_orbit, last_year = self._last.get(internal_power, (None, None))
         orbit = two_node_periodic(self.spacecraft, k.ORBIT_RADIUS, self.beta, *args, heat_load=self.load,
-                                  internal_power=power)
+                                  internal_power=power, initial=last_orbit)
         # One single node everywhere, of the two nodes' total heat capacity.
         single_heat_capacity = self.shell_heat_capacity + float(component_heat_capacity)
         two_node_year_, single_year = self._mission(internal_power, single_heat_capacity)
-        year = two_node_year_.extremes(*args)
+        year = two_node_year_.extremes(*args, initial=last_year)
+        self._last[internal_power] = orbit, year
+        # The states kept per value need not carry the year's cubics (0.2 MB each).
+        year = dataclasses.replace(year, sweep=dataclasses.replace(year.sweep, coefficients=None))
         single = self._single(single_heat_capacity, power)
         return {
             "internal_power": internal_power, "power": float(power), "single_year": single_year,
