@@ -5,6 +5,11 @@
 
 >>> from cubesat_thermal.widgets import RayTracingExplorer
 >>> explorer = RayTracingExplorer(draw=False)
+>>> explorer.controls["true_anomaly"].disabled          # the infrared view factor has no Sun
+True
+>>> explorer.controls["quantity"].value = "albedo"
+>>> explorer.controls["true_anomaly"].disabled
+False
 >>> explorer.controls["seed"].value = -1
 >>> explorer.error
 'seed must be a non-negative integer, a numpy Generator or None, got -1'
@@ -62,9 +67,11 @@ def log_slider(description, value, low_exponent, high_exponent, step, unit="", r
 
 class RayTracingExplorer(Explorer):
     """Controls: the ray count N (log slider, 10² to 10⁶), the face, the quantity
-    (infrared F_iE or albedo F̃_iE at β = 0), the true anomaly ν (deg, albedo only) and
-    the seed. Readout: the estimate ± its standard error beside the library's quadrature,
-    the departure in standard errors. Figure: the run converging, on log-log axes
+    (infrared F_iE or albedo F̃_iE at β = 0), the true anomaly ν (deg; albedo only: the
+    slider is disabled for the infrared view factor, which does not depend on the Sun)
+    and the seed. Readout: the face, the ray count and the seed, ν for the albedo, the
+    estimate ± its standard error beside the library's quadrature, the departure in
+    standard errors. Figure: the run converging, on log-log axes
     (error, standard error, 1/√N), and the running estimate with its ±2σ band.
 
     ``state`` (SI): ``n_rays``, ``face``, ``quantity``, ``true_anomaly`` rad,
@@ -102,7 +109,13 @@ class RayTracingExplorer(Explorer):
         }
         self._rays = {}
         self._exact = {}
+        controls["true_anomaly"].disabled = quantity != "albedo"
+        controls["quantity"].observe(self._quantity_changed, names="value")   # before the refresh's observer
         super().__init__(controls, draw=draw)
+
+    def _quantity_changed(self, change):
+        """The true anomaly matters to the albedo alone: enabled only for it."""
+        self.controls["true_anomaly"].disabled = change["new"] != "albedo"
 
     def clear_cache(self):
         """Forget the rays and quadratures kept (the next change traces afresh)."""
@@ -160,7 +173,7 @@ class RayTracingExplorer(Explorer):
         counts = np.unique(np.append(log_counts(n, per_decade=10, n_min=10), n)) if n >= 10 else np.arange(1, n + 1)
         run = running_estimate(scores, counts)
         return {
-            "n_rays": n, "face": face, "quantity": quantity, "true_anomaly": nu, "exact": exact,
+            "n_rays": n, "face": face, "quantity": quantity, "true_anomaly": nu, "seed": seed, "exact": exact,
             "estimate": float(run.estimate[-1]), "standard_error": float(run.standard_error[-1]),
             "hits": hits, "lit_hits": int(np.count_nonzero(scores)), "counts": counts, "running_estimate": run.estimate,
             "running_error": run.standard_error,
@@ -171,9 +184,12 @@ class RayTracingExplorer(Explorer):
         error = state["standard_error"]
         z = (state["estimate"] - state["exact"]) / error if error > 0 else 0.0
         hits = f"{state['hits']:,} hit the Earth"
+        sun = ""
         if state["quantity"] == "albedo":
             hits += f" ({state['lit_hits']:,} on sunlit ground)"
-        return (f"{html.escape(state['face'])} face, N = {state['n_rays']:,} rays, {hits}: "
+            sun = f" at ν = {np.degrees(state['true_anomaly']):.0f}°"
+        return (f"{html.escape(state['face'])} face{sun}, N = {state['n_rays']:,} rays "
+                f"(seed {html.escape(str(state['seed']))}), {hits}: "
                 f"{name} = <b>{state['estimate']:.5f} ± {error:.5f}</b> (Monte Carlo) against "
                 f"<b>{state['exact']:.5f}</b> (quadrature): off by {z:+.2f} standard errors.")
 
