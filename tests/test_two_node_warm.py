@@ -84,8 +84,8 @@ def test_orbit_warm_start_on_other_steps_starts_cold(corrections):
 
 
 def test_a_warm_start_must_be_an_earlier_result():
-    with pytest.raises(ValueError, match="initial must be None or an earlier TwoNodeTemperature"):
-        _orbit(PAPER, initial=np.zeros((64, 4, 2)))
+    with pytest.raises(ValueError, match="initial must be None, an earlier TwoNodeTemperature"):
+        _orbit(PAPER, initial=np.zeros((64, 4, 3)))
 
 
 def test_year_warm_start_is_the_cold_solution(year, corrections):
@@ -102,7 +102,7 @@ def test_year_warm_start_is_the_cold_solution(year, corrections):
             np.testing.assert_allclose(getattr(warm, name), getattr(cold, name), rtol=0, atol=1e-8)
         np.testing.assert_allclose(warm.sweep.component_mean, cold.sweep.component_mean, rtol=0, atol=1e-8)
     np.testing.assert_allclose(again.component_t_min, start.component_t_min, rtol=0, atol=1e-8)
-    with pytest.raises(ValueError, match="initial must be None or an earlier TwoNodeYearlyExtremes"):
+    with pytest.raises(ValueError, match="initial must be None, an earlier TwoNodeYearlyExtremes"):
         year.extremes(*PAPER, initial="last")
 
 
@@ -129,11 +129,15 @@ def test_single_node_year_from_the_kept_loads_is_yearly_extremes(internal_power,
 
 
 def test_explorer_moved_along_a_path_matches_a_fresh_explorer():
-    """The explorer warm-starts every solve from its last state: after a walk over the
-    sliders, each state is a fresh explorer's (cold) to the solver's tolerance."""
+    """The explorer warm-starts every solve from its last state (or, a slider stepped
+    again, from the line through its last two): after a walk over the sliders, each
+    state is a fresh explorer's (cold) to the solver's tolerance."""
     walked = w.InsulationExplorer(draw=False)
-    for values in [dict(conductance=0.05), dict(radiative_coupling=0.01), dict(component_heat_capacity=900.0),
-                   dict(internal_power=HARVESTED_MEAN), dict(conductance=3.0), dict(internal_power=0.0)]:
+    for values in [dict(conductance=0.05), dict(conductance=0.063), dict(conductance=0.079),
+                   dict(conductance=0.07), dict(conductance=3.0), dict(radiative_coupling=0.01),
+                   dict(component_heat_capacity=900.0), dict(component_heat_capacity=910.0),
+                   dict(component_heat_capacity=920.0), dict(internal_power=HARVESTED_MEAN), dict(conductance=3.5),
+                   dict(conductance=4.0), dict(internal_power=0.0)]:
         walked.step(**values)
         fresh = w.InsulationExplorer(draw=False, **{("conductance" if n == "conductance" else n): v
                                                     for n, v in _arguments(walked).items()})
@@ -143,6 +147,16 @@ def test_explorer_moved_along_a_path_matches_a_fresh_explorer():
             assert a[name] == pytest.approx(b[name], abs=1e-8), (values, name)
         np.testing.assert_allclose(a["orbit"].coefficients, b["orbit"].coefficients, rtol=0, atol=1e-8)
         np.testing.assert_allclose(a["year"].component_t_min, b["year"].component_t_min, rtol=0, atol=1e-8)
+
+
+def test_explorer_starts_a_stepped_slider_on_the_line_through_its_last_two(corrections):
+    explorer = w.InsulationExplorer(draw=False)
+    explorer.step(conductance=0.025)
+    plain = corrections[-1][0]                          # the year's first correction from the last state
+    explorer.step(conductance=0.03)
+    explorer.step(conductance=0.035)
+    extrapolated = corrections[-1][0]
+    assert extrapolated < 0.3 * plain
 
 
 def _arguments(explorer):

@@ -200,14 +200,20 @@ _VANDER = np.linalg.inv(CUBIC)
 
 
 def _warm_start(initial, name, kinds):
-    """The collocation cubics (..., n, 4, 2) of ``initial`` (None, or one of ``kinds``,
-    an earlier result to start Newton's method from), checked."""
+    """The collocation cubics (..., n, 4, 2) of ``initial`` (None, one of ``kinds``, an
+    earlier result to start Newton's method from, or such cubics themselves, K), checked."""
     if initial is None:
         return None
-    if not isinstance(initial, kinds):
-        raise ValueError(f"{name} must be None or an earlier {' or '.join(c.__name__ for c in kinds)} "
-                         f"to start from, got {type(initial).__name__}")
-    return initial.coefficients
+    if isinstance(initial, kinds):
+        return initial.coefficients
+    cubics = np.asarray(initial, dtype=float) if isinstance(initial, np.ndarray) else None
+    if (cubics is None or cubics.ndim < 3 or cubics.shape[-2:] != (4, 2) or not np.all(np.isfinite(cubics))
+            or not np.all(cubics[..., 0, :] > 0.0)):
+        raise ValueError(f"{name} must be None, an earlier {' or '.join(c.__name__ for c in kinds)} to start from, "
+                         "or its collocation cubics (an array (..., n, 4, 2) of finite values, step-start "
+                         f"temperatures > 0 K), got {type(initial).__name__}"
+                         + (f" of shape {cubics.shape}" if cubics is not None else ""))
+    return cubics
 
 
 def _solve(loads, effective_area, parameters, steps, powers=None, stage_cache=None, initial=None):
@@ -368,9 +374,10 @@ def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_h
     :func:`~cubesat_thermal.orbit_load.orbit_heat_load` of this spacecraft, radius and β
     (and environment and attitude) to reuse (the explorer does; it is checked against
     them). ``initial`` may pass an earlier :class:`TwoNodeTemperature` of the same orbit
-    to start Newton's method from (a warm start, as an explorer moving one slider does:
-    the same periodic state to the solver's tolerance, 1e-9 K, in fewer iterations; it
-    is used only when its steps are the ones this solve takes). Returns a
+    (or collocation cubics of its shape, its ``coefficients``, e.g. extrapolated from
+    two earlier ones) to start Newton's method from (a warm start, as an explorer moving
+    one slider does: the same periodic state to the solver's tolerance, 1e-9 K, in fewer
+    iterations; it is used only when its steps are the ones this solve takes). Returns a
     :class:`TwoNodeTemperature` (K, s, W). With G → ∞ both temperatures tend to
     :func:`~cubesat_thermal.thermal.periodic_temperature` with C = C_s + C_c.
     """
@@ -515,8 +522,9 @@ class TwoNodeYear:
         """The :class:`TwoNodeYearlyExtremes` for these capacities and couplings: the sweep
         over ``grid`` read at |β(t)| (at β(t) itself when ``signed``: a box whose two
         sides differ) by linear interpolation. ``initial`` may pass an earlier result of
-        this year (a :class:`TwoNodeYearlyExtremes`) to start Newton's method from, as
-        for :func:`two_node_periodic` (the same extremes to the solver's tolerance)."""
+        this year (a :class:`TwoNodeYearlyExtremes`, or collocation cubics of the shape of
+        its ``coefficients``) to start Newton's method from, as for
+        :func:`two_node_periodic` (the same extremes to the solver's tolerance)."""
         parameters = _check_parameters(shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
         initial = _warm_start(initial, "initial", (TwoNodeYearlyExtremes, TwoNodeExtremes))
         sweep = _sweep(self.loads, self.grid, self.spacecraft.a_eff, parameters, check_steps(steps),

@@ -247,7 +247,7 @@ class InsulationExplorer(Explorer):
         self.orbit_power = {0.0: 0.0,
                             HARVESTED_MEAN: orbit_mean_harvested_power(self.spacecraft, k.ORBIT_RADIUS, self.beta)}
         self._years, self._single_years, self._singles, self._states = {}, {}, {}, {}
-        self._last = {}                    # per power option: the last orbit and year solved (warm starts)
+        self._history = {}                 # per power option: the last two solves (warm starts)
         self.half_eclipse = np.degrees(eclipse_half_arc(k.ORBIT_RADIUS, self.beta))
         values = [value for _, value in self.POWER_OPTIONS]
         if internal_power not in values:
@@ -318,14 +318,16 @@ class InsulationExplorer(Explorer):
     def _compute(self, conductance, radiative_coupling, component_heat_capacity, internal_power):
         args = (self.shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
         power = self.orbit_power[internal_power]
-        last_orbit, last_year = self._last.get(internal_power, (None, None))
+        history = self._history.setdefault(internal_power, [])
+        point = (float(conductance), float(radiative_coupling), float(component_heat_capacity))
+        start_orbit, start_year = self._warm_start(history, point)
         orbit = two_node_periodic(self.spacecraft, k.ORBIT_RADIUS, self.beta, *args, heat_load=self.load,
-                                  internal_power=power, initial=last_orbit)
+                                  internal_power=power, initial=start_orbit)
         # One single node everywhere, of the two nodes' total heat capacity.
         single_heat_capacity = self.shell_heat_capacity + float(component_heat_capacity)
         two_node_year_, single_year = self._mission(internal_power, single_heat_capacity)
-        year = two_node_year_.extremes(*args, initial=last_year)
-        self._last[internal_power] = orbit, year
+        year = two_node_year_.extremes(*args, initial=start_year)
+        history[:] = (history + [(point, orbit.coefficients, year.coefficients)])[-2:]
         # The states kept per value need not carry the year's cubics (0.2 MB each).
         year = dataclasses.replace(year, sweep=dataclasses.replace(year.sweep, coefficients=None))
         single = self._single(single_heat_capacity, power)
@@ -338,6 +340,27 @@ class InsulationExplorer(Explorer):
             "single_t_min_year": float(single_year.t_min.min()),
             "single_t_max_year": float(single_year.t_max.max()),
         }
+
+    @staticmethod
+    def _warm_start(history, point):
+        """Where Newton's method starts for the couplings ``point`` (G, A_r ε_r, C_c): the
+        cubics of the orbit and of the year's sweep of the last solve, or, when the same
+        one control moved in the last two solves and moves again (a slider stepped), the
+        line through their last two solutions at ``point``; (None, None) before any."""
+        if not history:
+            return None, None
+        point_1, orbit_1, year_1 = history[-1]
+        if len(history) == 2:
+            point_0, orbit_0, year_0 = history[0]
+            moved = [i for i in range(3) if point_1[i] != point_0[i]]
+            now = [i for i in range(3) if point[i] != point_1[i]]
+            if (len(moved) == 1 and now == moved and orbit_0.shape == orbit_1.shape
+                    and year_0.shape == year_1.shape):
+                i = moved[0]
+                s = (point[i] - point_1[i]) / (point_1[i] - point_0[i])
+                if abs(s) <= 2.0:
+                    return orbit_1 + s * (orbit_1 - orbit_0), year_1 + s * (year_1 - year_0)
+        return orbit_1, year_1
 
     def readout(self, state):
         o = state["orbit"]
