@@ -269,6 +269,8 @@ def network_rates(t, q, capacity, emission, lap_g, lap_r):
     absorbed and dissipated power Q_i + P_i, W; ``capacity`` C (N,), J/K; ``emission``
     σ(εA)_i (N,), W/K⁴; ``lap_g`` L_G (N, N), W/K; ``lap_r`` σ L_R (N, N), W/K⁴."""
     t4 = t**4
+    if t.shape[-1] == 2:            # two nodes: the products written out (matmul is slow on 2-vectors)
+        return (q - emission * t4 - _times_vector(lap_g, t) - _times_vector(lap_r, t4)) / capacity
     return (q - emission * t4 - t @ lap_g.T - t4 @ lap_r.T) / capacity
 
 
@@ -323,21 +325,21 @@ def radau_collocation(h, q, capacity, emission, lap_g, lap_r, guess, tolerance=1
         x = np.broadcast_to(guess[..., None, :], shape + (n,)).copy()
         stages = np.broadcast_to(x[..., None, :], shape + (3, n)).copy()
     hh = h[..., None, None]
-    h_m = -h[..., None, None, None, None]
     diagonal = np.arange(3 * n)
     # The right-hand sides: [I; I; I] (3N, N), the gains of δx_k, then the residual.
     rhs = np.zeros(shape + (3 * n, n + 1))
     rhs[..., :, :n] = np.tile(np.eye(n), (3, 1))
-    # a_ji per block (j, i) of the 3N × 3N matrix, spread over its N × N nodes.
-    a_blocks = RADAU_MATRIX[:, None, :, None]                             # (3, 1, 3, 1)
+    # −h a_ji of block (j, i) of the 3N × 3N matrix at every entry (j, node, i, node),
+    # laid out once: each iteration's matrix is then one product with the Jacobians.
+    h_a = np.ascontiguousarray(np.broadcast_to(-h[..., None, None, None, None] * RADAU_MATRIX[:, None, :, None],
+                                               shape + (3, n, 3, n)))
     previous = np.inf
     for _ in range(max_iterations):
         f = network_rates(stages, q, capacity, emission, lap_g, lap_r)      # (..., n, 3, N)
         residual = stages - x[..., None, :] - hh * _radau_combination(f)
         jac = network_jacobian(stages, capacity, emission, lap_g, lap_r)    # (..., n, 3, N, N)
         # M = I − h (a_ji J_i) as a 3N × 3N block matrix, rows (j, node), columns (i, node).
-        m = h_m * (a_blocks * np.swapaxes(jac, -3, -2)[..., None, :, :, :])  # (..., n, 3, N, 3, N)
-        m = m.reshape(shape + (3 * n, 3 * n))
+        m = np.multiply(h_a, np.swapaxes(jac, -3, -2)[..., None, :, :, :]).reshape(shape + (3 * n, 3 * n))
         m[..., diagonal, diagonal] += 1.0
         rhs[..., n] = -residual.reshape(shape + (3 * n,))
         solved = np.linalg.solve(m, rhs)                                  # (..., n, 3N, N + 1)
@@ -360,7 +362,7 @@ def radau_collocation(h, q, capacity, emission, lap_g, lap_r, guess, tolerance=1
 def cubic_coefficients(x, stages):
     """Coefficients (..., n, 4, N) of each step's Radau collocation cubic in s ∈ [0, 1]."""
     points = np.concatenate([x[..., None, :], stages], axis=-2)            # (..., n, 4, N)
-    return np.einsum("mj,...jc->...mc", CUBIC, points)
+    return CUBIC @ points
 
 
 def radau_mean(h, values, period):

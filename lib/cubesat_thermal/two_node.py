@@ -191,7 +191,7 @@ def _points(coefficients):
     """The step-start temperatures (..., n, 2) and the stages (..., n, 3, 2) of the
     collocation cubics ``coefficients`` (..., n, 4, 2): the cubics at s = 0, c1, c2, 1
     (the inverse of :func:`~cubesat_thermal.network.cubic_coefficients`)."""
-    points = np.einsum("jm,...mc->...jc", _VANDER, coefficients)
+    points = _VANDER @ coefficients
     return points[..., 0, :], points[..., 1:, :]
 
 
