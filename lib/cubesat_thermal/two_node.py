@@ -49,7 +49,9 @@ The solve. The periodic state is found directly, as
 :func:`~cubesat_thermal.thermal.periodic_temperature` finds the single node's: periodic
 collocation on the same steps, which never straddle a breakpoint of Q_tot, with the
 same loads (:func:`~cubesat_thermal.orbit_load.orbit_heat_load`), solved by Newton's
-method from T_s ≡ T_c ≡ T0. One thing changes, the collocation rule. A strong
+method from T_s ≡ T_c ≡ T0, or from an earlier periodic state (``initial``: a warm
+start, the same state to Newton's tolerance in fewer iterations, as an explorer moving
+a slider uses it). One thing changes, the collocation rule. A strong
 coupling makes the system stiff: the shell and the components pull together on the
 time scale C_s C_c / (G (C_s + C_c)), a fraction of a second for G = 1000 W/K, against
 steps of 46 s. The single node's Hermite–Simpson rule (Lobatto IIIA) is A-stable but

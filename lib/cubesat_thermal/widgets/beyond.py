@@ -221,8 +221,9 @@ class InsulationExplorer(Explorer):
     The heat loads (one orbit, and the β grid of the year) do not depend on the
     insulation: they are computed once (the year once per power option, on first use),
     and each change of the couplings costs the collocation alone, started from the
-    periodic state of the last change (a warm start: the same state to the solver's
-    tolerance in fewer Newton iterations). The single node, over the orbit and over the
+    periodic state of the last change, or, for a slider stepped again, from the line
+    through the last two (a warm start: the same state to the solver's tolerance, in two
+    Newton iterations instead of four). The single node, over the orbit and over the
     year, has the two nodes' total heat capacity C_s + C_c (``single_heat_capacity``
     J/K; a new C_c collocates its year again on the kept loads,
     :meth:`~cubesat_thermal.two_node.TwoNodeYear.single_node_extremes`). ``state`` (SI):
