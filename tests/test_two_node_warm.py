@@ -106,8 +106,9 @@ def test_year_warm_start_is_the_cold_solution(year, corrections):
         year.extremes(*PAPER, initial="last")
 
 
-@pytest.mark.parametrize("internal_power", [0.0, HARVESTED_MEAN])
-@pytest.mark.parametrize("heat_capacity", [921.6, 1500.0])
+@pytest.mark.parametrize("internal_power, heat_capacity", [(0.0, 921.6), (0.0, 1500.0), (HARVESTED_MEAN, 921.6),
+                                                           (HARVESTED_MEAN, 1500.0), ("harvested", 921.6),
+                                                           (0.3, 921.6)])
 def test_single_node_year_from_the_kept_loads_is_yearly_extremes(internal_power, heat_capacity):
     craft = ct.libertad2()
     prepared = two_node_year(craft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS, internal_power=internal_power)

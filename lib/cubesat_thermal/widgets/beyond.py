@@ -329,7 +329,7 @@ class InsulationExplorer(Explorer):
         two_node_year_, single_year = self._mission(internal_power, single_heat_capacity)
         year = two_node_year_.extremes(*args, initial=start_year)
         history[:] = (history + [(point, orbit.coefficients, year.coefficients)])[-2:]
-        # The states kept per value need not carry the year's cubics (0.2 MB each).
+        # The states kept per value need not carry the year's cubics (a third of a MB each).
         year = dataclasses.replace(year, sweep=dataclasses.replace(year.sweep, coefficients=None))
         single = self._single(single_heat_capacity, power)
         return {
