@@ -12,7 +12,7 @@ import cubesat_thermal.widgets as w
 from cubesat_thermal.collocation import PERIODIC_STEPS
 from cubesat_thermal.power import HARVESTED_MEAN
 from cubesat_thermal.seasons import yearly_extremes
-from cubesat_thermal.two_node import two_node_periodic, two_node_year
+from cubesat_thermal.two_node import two_node_periodic, two_node_year, warm_periodic
 from cubesat_thermal.widgets.beyond import MISSION_DAYS, PAPER_LAUNCH, PAPER_ORBIT
 
 R = 7110e3
@@ -40,8 +40,17 @@ def year():
     return two_node_year(ct.libertad2(), PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS)
 
 
-def _orbit(parameters, **kwargs):
-    return two_node_periodic(ct.libertad2(), R, 0.2, *parameters, **kwargs)
+def _orbit(parameters, initial=None):
+    """two_node_periodic (from T0), or warm_periodic from ``initial``."""
+    if initial is None:
+        return two_node_periodic(ct.libertad2(), R, 0.2, *parameters)
+    return warm_periodic(ct.libertad2(), R, 0.2, *parameters, initial=initial)
+
+
+def test_warm_periodic_without_a_start_is_two_node_periodic():
+    a = warm_periodic(ct.libertad2(), R, 0.2, *PAPER)
+    b = two_node_periodic(ct.libertad2(), R, 0.2, *PAPER)
+    np.testing.assert_array_equal(a.coefficients, b.coefficients)
 
 
 def test_orbit_warm_start_from_its_own_solution_needs_no_correction(corrections):

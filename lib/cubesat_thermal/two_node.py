@@ -46,25 +46,26 @@ Three facts follow from the equations, without solving them:
 * as G → ∞ the two temperatures merge and obey Eq 1 with C = C_s + C_c.
 
 The solve. The periodic state is found directly, as
-:func:`~cubesat_thermal.thermal.periodic_temperature` finds the single node's: periodic
-collocation on the same steps, which never straddle a breakpoint of Q_tot, with the
-same loads (:func:`~cubesat_thermal.orbit_load.orbit_heat_load`), solved by Newton's
-method from T_s ≡ T_c ≡ T0, or from an earlier periodic state (``initial``: a warm
-start, the same state to Newton's tolerance in fewer iterations, as an explorer moving
-a slider uses it). One thing changes, the collocation rule. A strong
-coupling makes the system stiff: the shell and the components pull together on the
-time scale C_s C_c / (G (C_s + C_c)), a fraction of a second for G = 1000 W/K, against
-steps of 46 s. The single node's Hermite–Simpson rule (Lobatto IIIA) is A-stable but
-not L-stable: its amplification of such a mode tends to +1, so after each jump of
-Q_tot the shell–component difference decays over many steps instead of at once, and
-the slopes of the interpolating cubics ring (0.08 K between nodes at G = 1000 W/K).
-Here each step is a three-stage Radau IIA collocation instead (order 5, L-stable and
-stiffly accurate: a stiff mode is damped within the step), the same family of direct
-periodic methods. Each Newton correction reduces, step by step, to a periodic affine
-recurrence δ_{k+1} = A_k δ_k + b_k, δ_N = δ_0, in 2-vectors, solved with a prefix scan
-of the affine maps (log₂ N rounds of batched 2 × 2 products, no Python loop over
-steps), and everything is vectorised over β. The steps are refined only for the
-shell's own radiative time constant, as the single node's are.
+:func:`~cubesat_thermal.thermal.periodic_temperature` finds the single node's:
+periodic collocation on the same steps, which never straddle a breakpoint of Q_tot,
+with the same loads (:func:`~cubesat_thermal.orbit_load.orbit_heat_load`), solved by
+Newton's method from T_s ≡ T_c ≡ T0, or from an earlier periodic state
+(:func:`warm_periodic`, ``TwoNodeYear.extremes(..., initial=...)``: a warm start, the
+same state to Newton's tolerance in fewer iterations, as an explorer moving a slider
+uses it). One thing changes, the collocation rule. A strong coupling makes the system
+stiff: the shell and the components pull together on the time scale
+C_s C_c / (G (C_s + C_c)), a fraction of a second for G = 1000 W/K, against steps of
+46 s. The single node's Hermite–Simpson rule (Lobatto IIIA) is A-stable but not L-stable: its
+amplification of such a mode tends to +1, so after each jump of Q_tot the
+shell–component difference decays over many steps instead of at once, and the slopes
+of the interpolating cubics ring (0.08 K between nodes at G = 1000 W/K). Here each
+step is a three-stage Radau IIA collocation instead (order 5, L-stable and stiffly
+accurate: a stiff mode is damped within the step), the same family of direct periodic
+methods. Each Newton correction reduces, step by step, to a periodic affine recurrence
+δ_{k+1} = A_k δ_k + b_k, δ_N = δ_0, in 2-vectors, solved with a prefix scan of the
+affine maps (log₂ N rounds of batched 2 × 2 products, no Python loop over steps), and
+everything is vectorised over β. The steps are refined only for the shell's own
+radiative time constant, as the single node's are.
 """
 
 from dataclasses import dataclass, field
@@ -358,7 +359,7 @@ def _check_common(spacecraft, radius, parameters, environment, steps):
 
 def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_heat_capacity, conductance,
                       radiative_coupling, *, steps=PERIODIC_STEPS, environment=PAPER, heat_load=None,
-                      internal_power=0.0, attitude="nadir", initial=None):
+                      internal_power=0.0, attitude="nadir"):
     """The periodic temperatures of the shell and of the components over one orbit.
 
     ``spacecraft`` a :class:`~cubesat_thermal.spacecraft.Spacecraft` (its faces make the
@@ -375,14 +376,25 @@ def two_node_periodic(spacecraft, radius, beta, shell_heat_capacity, component_h
     or "tumbling" (:mod:`~cubesat_thermal.attitude`). ``heat_load`` may pass the
     :func:`~cubesat_thermal.orbit_load.orbit_heat_load` of this spacecraft, radius and β
     (and environment and attitude) to reuse (the explorer does; it is checked against
-    them). ``initial`` may pass an earlier :class:`TwoNodeTemperature` of the same orbit
-    (or collocation cubics of its shape, its ``coefficients``, e.g. extrapolated from
-    two earlier ones) to start Newton's method from (a warm start, as an explorer moving
-    one slider does: the same periodic state to the solver's tolerance, 1e-9 K, in fewer
-    iterations; it is used only when its steps are the ones this solve takes). Returns a
+    them). Returns a
     :class:`TwoNodeTemperature` (K, s, W). With G → ∞ both temperatures tend to
     :func:`~cubesat_thermal.thermal.periodic_temperature` with C = C_s + C_c.
     """
+    return warm_periodic(spacecraft, radius, beta, shell_heat_capacity, component_heat_capacity, conductance,
+                         radiative_coupling, steps=steps, environment=environment, heat_load=heat_load,
+                         internal_power=internal_power, attitude=attitude)
+
+
+def warm_periodic(spacecraft, radius, beta, shell_heat_capacity, component_heat_capacity, conductance,
+                  radiative_coupling, *, steps=PERIODIC_STEPS, environment=PAPER, heat_load=None,
+                  internal_power=0.0, attitude="nadir", initial=None):
+    """:func:`two_node_periodic` started from an earlier periodic state: ``initial`` an
+    earlier :class:`TwoNodeTemperature` of the same orbit (or collocation cubics of the
+    shape of its ``coefficients``, e.g. extrapolated from two earlier ones; None: from
+    T0, as :func:`two_node_periodic`). A warm start, as an explorer moving one slider
+    uses it: the same periodic state to the solver's tolerance, 1e-9 K, in fewer Newton
+    iterations; it is used only when its steps are the ones this solve takes. Other
+    arguments and the result as for :func:`two_node_periodic`."""
     radius, parameters, environment, steps = _check_common(
         spacecraft, radius, (shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling),
         environment, steps)

@@ -41,7 +41,7 @@ from ..seasons import yearly_extremes
 from ..spacecraft import libertad2
 from ..sun import environment_on
 from ..thermal import periodic_temperature
-from ..two_node import two_node_periodic, two_node_year
+from ..two_node import two_node_year, warm_periodic
 from ..units import celsius
 from ..viewfactors import albedo_view_factor, earth_ir_view_factor
 from .base import Explorer, slider
@@ -322,8 +322,8 @@ class InsulationExplorer(Explorer):
         history = self._history.setdefault(internal_power, [])
         point = (float(conductance), float(radiative_coupling), float(component_heat_capacity))
         start_orbit, start_year = self._warm_start(history, point)
-        orbit = two_node_periodic(self.spacecraft, k.ORBIT_RADIUS, self.beta, *args, heat_load=self.load,
-                                  internal_power=power, initial=start_orbit)
+        orbit = warm_periodic(self.spacecraft, k.ORBIT_RADIUS, self.beta, *args, heat_load=self.load,
+                              internal_power=power, initial=start_orbit)
         # One single node everywhere, of the two nodes' total heat capacity.
         single_heat_capacity = self.shell_heat_capacity + float(component_heat_capacity)
         two_node_year_, single_year = self._mission(internal_power, single_heat_capacity)
