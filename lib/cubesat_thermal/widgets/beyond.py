@@ -5,11 +5,17 @@
 
 >>> from cubesat_thermal.widgets import RayTracingExplorer
 >>> explorer = RayTracingExplorer(draw=False)
+>>> explorer.controls["true_anomaly"].disabled          # the infrared view factor has no Sun
+True
+>>> explorer.controls["quantity"].value = "albedo"
+>>> explorer.controls["true_anomaly"].disabled
+False
 >>> explorer.controls["seed"].value = -1
 >>> explorer.error
 'seed must be a non-negative integer, a numpy Generator or None, got -1'
 """
 
+import dataclasses
 import datetime as _dt
 import functools
 import html
@@ -35,7 +41,7 @@ from ..seasons import yearly_extremes
 from ..spacecraft import libertad2
 from ..sun import environment_on
 from ..thermal import periodic_temperature
-from ..two_node import two_node_periodic, two_node_year
+from ..two_node import two_node_year, warm_periodic
 from ..units import celsius
 from ..viewfactors import albedo_view_factor, earth_ir_view_factor
 from .base import Explorer, slider
@@ -61,9 +67,11 @@ def log_slider(description, value, low_exponent, high_exponent, step, unit="", r
 
 class RayTracingExplorer(Explorer):
     """Controls: the ray count N (log slider, 10² to 10⁶), the face, the quantity
-    (infrared F_iE or albedo F̃_iE at β = 0), the true anomaly ν (deg, albedo only) and
-    the seed. Readout: the estimate ± its standard error beside the library's quadrature,
-    the departure in standard errors. Figure: the run converging, on log-log axes
+    (infrared F_iE or albedo F̃_iE at β = 0), the true anomaly ν (deg; albedo only: the
+    slider is disabled for the infrared view factor, which does not depend on the Sun)
+    and the seed. Readout: the face, the ray count and the seed, ν for the albedo, the
+    estimate ± its standard error beside the library's quadrature, the departure in
+    standard errors. Figure: the run converging, on log-log axes
     (error, standard error, 1/√N), and the running estimate with its ±2σ band.
 
     ``state`` (SI): ``n_rays``, ``face``, ``quantity``, ``true_anomaly`` rad,
@@ -101,7 +109,13 @@ class RayTracingExplorer(Explorer):
         }
         self._rays = {}
         self._exact = {}
+        controls["true_anomaly"].disabled = quantity != "albedo"
+        controls["quantity"].observe(self._quantity_changed, names="value")   # before the refresh's observer
         super().__init__(controls, draw=draw)
+
+    def _quantity_changed(self, change):
+        """The true anomaly matters to the albedo alone: enabled only for it."""
+        self.controls["true_anomaly"].disabled = change["new"] != "albedo"
 
     def clear_cache(self):
         """Forget the rays and quadratures kept (the next change traces afresh)."""
@@ -159,7 +173,7 @@ class RayTracingExplorer(Explorer):
         counts = np.unique(np.append(log_counts(n, per_decade=10, n_min=10), n)) if n >= 10 else np.arange(1, n + 1)
         run = running_estimate(scores, counts)
         return {
-            "n_rays": n, "face": face, "quantity": quantity, "true_anomaly": nu, "exact": exact,
+            "n_rays": n, "face": face, "quantity": quantity, "true_anomaly": nu, "seed": seed, "exact": exact,
             "estimate": float(run.estimate[-1]), "standard_error": float(run.standard_error[-1]),
             "hits": hits, "lit_hits": int(np.count_nonzero(scores)), "counts": counts, "running_estimate": run.estimate,
             "running_error": run.standard_error,
@@ -170,9 +184,12 @@ class RayTracingExplorer(Explorer):
         error = state["standard_error"]
         z = (state["estimate"] - state["exact"]) / error if error > 0 else 0.0
         hits = f"{state['hits']:,} hit the Earth"
+        sun = ""
         if state["quantity"] == "albedo":
             hits += f" ({state['lit_hits']:,} on sunlit ground)"
-        return (f"{html.escape(state['face'])} face, N = {state['n_rays']:,} rays, {hits}: "
+            sun = f" at ν = {np.degrees(state['true_anomaly']):.0f}°"
+        return (f"{html.escape(state['face'])} face{sun}, N = {state['n_rays']:,} rays "
+                f"(seed {html.escape(str(state['seed']))}), {hits}: "
                 f"{name} = <b>{state['estimate']:.5f} ± {error:.5f}</b> (Monte Carlo) against "
                 f"<b>{state['exact']:.5f}</b> (quadrature): off by {z:+.2f} standard errors.")
 
@@ -203,10 +220,13 @@ class InsulationExplorer(Explorer):
 
     The heat loads (one orbit, and the β grid of the year) do not depend on the
     insulation: they are computed once (the year once per power option, on first use),
-    and each change of the couplings costs the collocation alone. The single node, over
-    the orbit and over the year, has the two nodes' total heat capacity C_s + C_c
-    (``single_heat_capacity`` J/K; a new C_c sweeps its year again, a fraction of a
-    second). ``state`` (SI):
+    and each change of the couplings costs the collocation alone, started from the
+    periodic state of the last change, or, for a slider stepped again, from the line
+    through the last two (a warm start: the same state to the solver's tolerance, in two
+    Newton iterations instead of four). The single node, over the orbit and over the
+    year, has the two nodes' total heat capacity C_s + C_c (``single_heat_capacity``
+    J/K; a new C_c collocates its year again on the kept loads,
+    :meth:`~cubesat_thermal.two_node.TwoNodeYear.single_node_extremes`). ``state`` (SI):
     ``orbit`` (a TwoNodeTemperature), ``year`` (TwoNodeYearlyExtremes),
     ``internal_power`` (the option), ``power`` W (the orbit-mean dissipation at
     ``beta``), ``component_swing`` K, ``component_t_min_year`` and
@@ -228,6 +248,7 @@ class InsulationExplorer(Explorer):
         self.orbit_power = {0.0: 0.0,
                             HARVESTED_MEAN: orbit_mean_harvested_power(self.spacecraft, k.ORBIT_RADIUS, self.beta)}
         self._years, self._single_years, self._singles, self._states = {}, {}, {}, {}
+        self._history = {}                 # per power option: the last two solves (warm starts)
         self.half_eclipse = np.degrees(eclipse_half_arc(k.ORBIT_RADIUS, self.beta))
         values = [value for _, value in self.POWER_OPTIONS]
         if internal_power not in values:
@@ -254,8 +275,7 @@ class InsulationExplorer(Explorer):
         if key not in self._single_years:
             if len(self._single_years) >= 256:
                 self._single_years.clear()
-            self._single_years[key] = yearly_extremes(self.spacecraft, PAPER_ORBIT, PAPER_LAUNCH, MISSION_DAYS,
-                                                      heat_capacity=heat_capacity, internal_power=internal_power)
+            self._single_years[key] = self._years[internal_power].single_node_extremes(heat_capacity)
         return self._years[internal_power], self._single_years[key]
 
     def _single(self, heat_capacity, power):
@@ -299,12 +319,18 @@ class InsulationExplorer(Explorer):
     def _compute(self, conductance, radiative_coupling, component_heat_capacity, internal_power):
         args = (self.shell_heat_capacity, component_heat_capacity, conductance, radiative_coupling)
         power = self.orbit_power[internal_power]
-        orbit = two_node_periodic(self.spacecraft, k.ORBIT_RADIUS, self.beta, *args, heat_load=self.load,
-                                  internal_power=power)
+        history = self._history.setdefault(internal_power, [])
+        point = (float(conductance), float(radiative_coupling), float(component_heat_capacity))
+        start_orbit, start_year = self._warm_start(history, point)
+        orbit = warm_periodic(self.spacecraft, k.ORBIT_RADIUS, self.beta, *args, heat_load=self.load,
+                              internal_power=power, initial=start_orbit)
         # One single node everywhere, of the two nodes' total heat capacity.
         single_heat_capacity = self.shell_heat_capacity + float(component_heat_capacity)
         two_node_year_, single_year = self._mission(internal_power, single_heat_capacity)
-        year = two_node_year_.extremes(*args)
+        year = two_node_year_.extremes(*args, initial=start_year)
+        history[:] = (history + [(point, orbit.coefficients, year.coefficients)])[-2:]
+        # The states kept per value need not carry the year's cubics (a third of a MB each).
+        year = dataclasses.replace(year, sweep=dataclasses.replace(year.sweep, coefficients=None))
         single = self._single(single_heat_capacity, power)
         return {
             "internal_power": internal_power, "power": float(power), "single_year": single_year,
@@ -315,6 +341,27 @@ class InsulationExplorer(Explorer):
             "single_t_min_year": float(single_year.t_min.min()),
             "single_t_max_year": float(single_year.t_max.max()),
         }
+
+    @staticmethod
+    def _warm_start(history, point):
+        """Where Newton's method starts for the couplings ``point`` (G, A_r ε_r, C_c): the
+        cubics of the orbit and of the year's sweep of the last solve, or, when the same
+        one control moved in the last two solves and moves again (a slider stepped), the
+        line through their last two solutions at ``point``; (None, None) before any."""
+        if not history:
+            return None, None
+        point_1, orbit_1, year_1 = history[-1]
+        if len(history) == 2:
+            point_0, orbit_0, year_0 = history[0]
+            moved = [i for i in range(3) if point_1[i] != point_0[i]]
+            now = [i for i in range(3) if point[i] != point_1[i]]
+            if (len(moved) == 1 and now == moved and orbit_0.shape == orbit_1.shape
+                    and year_0.shape == year_1.shape):
+                i = moved[0]
+                s = (point[i] - point_1[i]) / (point_1[i] - point_0[i])
+                if abs(s) <= 2.0:
+                    return orbit_1 + s * (orbit_1 - orbit_0), year_1 + s * (year_1 - year_0)
+        return orbit_1, year_1
 
     def readout(self, state):
         o = state["orbit"]
