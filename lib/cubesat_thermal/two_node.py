@@ -121,7 +121,7 @@ from .spacecraft import Spacecraft, check_spacecraft
 from .thermal import TemperatureExtremes, equilibrium_temperature, linear_time_constant
 
 __all__ = ["TwoNodeTemperature", "TwoNodeExtremes", "TwoNodeYear", "TwoNodeYearlyExtremes", "two_node_periodic",
-           "two_node_extremes_vs_beta", "two_node_year", "two_node_yearly_extremes", "shell_area"]
+           "two_node_extremes_vs_beta", "two_node_year", "two_node_yearly_extremes", "shell_area", "warm_periodic"]
 
 
 def shell_area(spacecraft):
