@@ -146,8 +146,10 @@ def solar_mean(coefficients, breakpoints):
     """(1/2π) ∫₀^{2π} Q_S dν (the solar part of Q0, Eq 29), W, in closed form piece by
     piece: on piece j, [a_j, b_j], Q_S = c0 + c1 cos ν + c2 sin ν integrates to
     c0 (b − a) + c1 (sin b − sin a) − c2 (cos b − cos a). ``coefficients`` (..., J, 3) W,
-    ``breakpoints`` (J + 1,) rad from 0 to 2π; returns shape (...)."""
-    a, b = breakpoints[:-1], breakpoints[1:]
+    ``breakpoints`` (J + 1,) rad from 0 to 2π, or (..., J + 1) broadcasting with the
+    coefficients (one set per β of a sweep); returns shape (...)."""
+    breakpoints = np.asarray(breakpoints, dtype=float)
+    a, b = breakpoints[..., :-1], breakpoints[..., 1:]
     c = np.asarray(coefficients, dtype=float)
     pieces = c[..., 0] * (b - a) + c[..., 1] * (np.sin(b) - np.sin(a)) - c[..., 2] * (np.cos(b) - np.cos(a))
     return np.sum(pieces, axis=-1) / TWO_PI
@@ -371,9 +373,7 @@ def sweep_means(geometries, alpha, eps):
     points = np.full((len(geometries), max(counts) + 1), TWO_PI)
     for g, count, coefficients, edges in zip(geometries, counts, solar, points):
         coefficients[:count], edges[:count + 1] = g.solar, g.breakpoints
-    a, b = points[:, :-1], points[:, 1:]
-    weights = np.stack([b - a, np.sin(b) - np.sin(a), np.cos(a) - np.cos(b)], axis=-1) / TWO_PI  # (B, J, 3)
-    solar_part = np.einsum("sf,bjfc,bjc->sb", alpha, solar, weights)
+    solar_part = solar_mean(np.einsum("sf,bjfc->sbjc", alpha, solar), points)             # (S, B)
     albedo = alpha @ np.array([g.albedo_cosine[:, 0] for g in geometries]).T
     return solar_part + albedo + eps @ np.array([g.earth_ir for g in geometries]).T
 
