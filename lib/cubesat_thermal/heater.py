@@ -109,7 +109,7 @@ from scipy.optimize import brentq, minimize_scalar
 
 from . import constants as k
 from ._validation import scalar
-from .collocation import PERIODIC_STEPS, check_steps
+from .collocation import PERIODIC_STEPS, check_steps, hermite_cubic
 from .constants import TWO_PI
 from .environment import PAPER
 from .network import (
@@ -238,6 +238,8 @@ class _Thermostat:
         self.solar, self.cosine, self.sine, self.constant, self.called = self._tables()
         self.harmonics = np.arange(self.cosine.shape[1])
         self._steps = None             # the single node's fixed steps and loads (_grid), once needed
+        # the single node's C, e = σ(εA) + σ L_R and g = L_G as plain floats (_single_rate)
+        self._single = (float(capacity[0]), float(emission[0] + lap_r[0, 0]), float(lap_g[0, 0]))
 
     def _tables(self):
         """Each node's heat as coefficients, so that one call evaluates all nodes: the
@@ -375,6 +377,12 @@ class _Thermostat:
                 self._steps.append((half[::2].tolist(), self.node_heat(half, piece).tolist()))
         return self._steps
 
+    def _single_rate(self, q, heater, temp):
+        """dT/dt of the single node, K/s: (Q + P_h − e T⁴ − g T) / C, with e = σ(εA) +
+        σ L_R and g = L_G (both couplings 0 for a node on its own)."""
+        capacity, e, g = self._single
+        return (q + heater - e * temp**4 - g * temp) / capacity
+
     def _single_orbit(self, y, on, record):
         """:meth:`orbit` for a single node (N = 1), C dT/dt = Q(t) + P_h u − e T⁴ − g T
         (e = σ(εA) + σ L_R, g = L_G, both 0 for a node on its own): not stiff (its time
@@ -387,21 +395,16 @@ class _Thermostat:
         temp = float(np.asarray(y, dtype=float).reshape(-1)[0])
         on = first = self.switched(np.array([temp]), on)
         start = temp
-        capacity = float(self.capacity[0])
-        e = float(self.emission[0] + self.lap_r[0, 0])
-        g = float(self.lap_g[0, 0])
+        rate = self._single_rate
         on_at, off_at, rating = self.on_at, self.off_at, self.rating
         on_time, switches = 0.0, 0
         steps = []                      # (t0, s, T0, T1, Q(t0), Q(t0 + s), on, a switch at t0)
 
         def advance(temp0, s, q0, qm, q1, heater):
-            k1 = (q0 + heater - e * temp0**4 - g * temp0) / capacity
-            y2 = temp0 + 0.5 * s * k1
-            k2 = (qm + heater - e * y2**4 - g * y2) / capacity
-            y3 = temp0 + 0.5 * s * k2
-            k3 = (qm + heater - e * y3**4 - g * y3) / capacity
-            y4 = temp0 + s * k3
-            k4 = (q1 + heater - e * y4**4 - g * y4) / capacity
+            k1 = rate(q0, heater, temp0)
+            k2 = rate(qm, heater, temp0 + 0.5 * s * k1)
+            k3 = rate(qm, heater, temp0 + 0.5 * s * k2)
+            k4 = rate(q1, heater, temp0 + s * k3)
             return temp0 + s * (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0
 
         for piece, (times, q) in zip(self.pieces, self._grid()):
@@ -450,13 +453,9 @@ class _Thermostat:
         state) and _SAMPLES_PER_SINGLE_STEP cubic Hermite points up to its end."""
         t0, s, a, b, qa, qb, on, after = (np.array(c) for c in zip(*steps))
         heater = np.where(on, self.rating, 0.0)
-        capacity, e, g = float(self.capacity[0]), float(self.emission[0] + self.lap_r[0, 0]), float(self.lap_g[0, 0])
-        fa = (qa + heater - e * a**4 - g * a) / capacity
-        fb = (qb + heater - e * b**4 - g * b) / capacity
+        fa, fb = self._single_rate(qa, heater, a), self._single_rate(qb, heater, b)
         theta = np.arange(1, _SAMPLES_PER_SINGLE_STEP + 1) / _SAMPLES_PER_SINGLE_STEP
-        h00, h10 = 2 * theta**3 - 3 * theta**2 + 1, theta**3 - 2 * theta**2 + theta
-        h01, h11 = -2 * theta**3 + 3 * theta**2, theta**3 - theta**2
-        inner = (np.outer(a, h00) + np.outer(s * fa, h10) + np.outer(b, h01) + np.outer(s * fb, h11))
+        inner = hermite_cubic(a[:, None], b[:, None], fa[:, None], fb[:, None], s[:, None], theta)
         times = np.column_stack([t0, t0[:, None] + s[:, None] * theta])
         temps = np.column_stack([a, inner])
         keep = np.ones(times.shape, dtype=bool)
