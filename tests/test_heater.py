@@ -138,7 +138,8 @@ def test_a_one_node_network_with_a_varying_power_against_a_direct_integration():
 
 
 def test_the_load_series_and_its_minimum_against_cosines_and_sines():
-    from cubesat_thermal.heater import _minimum_load, _series
+    from cubesat_thermal.fourier import trigonometric_series as _series
+    from cubesat_thermal.heater import _minimum_load
     load = ct.orbit_heat_load(SC, R, BETA)
     nu = np.linspace(-1.0, 7.5, 5001)
     k_nu = np.outer(nu, np.arange(len(load.albedo_cosine)))

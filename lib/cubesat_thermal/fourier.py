@@ -45,7 +45,7 @@ from ._validation import real_array, scalar
 from .constants import TWO_PI
 
 __all__ = ["QUADRATURE_NODES", "QUADRATURE_PANELS", "FourierSeries", "LinearResponse", "fourier_coefficients",
-           "jensen_gap", "linear_response", "trigonometric_interpolant"]
+           "jensen_gap", "linear_response", "trigonometric_interpolant", "trigonometric_series"]
 
 #: Gauss–Legendre nodes per panel, and the least number of panels per orbit, of the
 #: quadrature used when the load is given as a callable.
@@ -139,6 +139,24 @@ def fourier_coefficients(total_load, n_modes, *, breakpoints=None):
                          f"n_modes = {n_modes}, got {samples.size}")
     cosine, sine = trigonometric_interpolant(samples)
     return FourierSeries(float(cosine[0]), cosine[1:n_modes + 1], sine[1:n_modes + 1])
+
+
+def trigonometric_series(nu, cosine, sine):
+    """Σ_k (``cosine[k]`` cos kν + ``sine[k]`` sin kν), k = 0 … K, at the anomalies ``nu``
+    (rad, any shape), by Horner's scheme in e^{iν}: what cos(kν) @ cosine + sin(kν) @ sine
+    gives (to rounding, |e^{iν}| = 1), without a cosine and a sine per term and anomaly.
+    The evaluator of the series :func:`trigonometric_interpolant` gives.
+
+    >>> import numpy as np
+    >>> round(float(trigonometric_series(np.pi / 3, [1.0, 2.0], [0.0, 4.0])), 12)   # 1 + 2 cos + 4 sin
+    5.464101615138
+    """
+    z = np.exp(1j * np.asarray(nu, dtype=float))
+    terms = np.asarray(cosine, dtype=float) - 1j * np.asarray(sine, dtype=float)
+    total = np.full(z.shape, terms[-1])
+    for term in terms[-2::-1]:
+        total = total * z + term
+    return total.real
 
 
 def trigonometric_interpolant(samples):

@@ -112,6 +112,7 @@ from ._validation import scalar
 from .collocation import PERIODIC_STEPS, check_steps, hermite_cubic
 from .constants import TWO_PI
 from .environment import PAPER
+from .fourier import trigonometric_series
 from .network import (
     Node,
     ThermalNetwork,
@@ -210,18 +211,6 @@ class HeaterSizing:
 
 # ------------------------------------------------------------------ one orbit, event driven
 
-def _series(nu, cosine, sine):
-    """Σ_k (``cosine[k]`` cos kν + ``sine[k]`` sin kν) at the anomalies ``nu`` (rad, an
-    array), by Horner's scheme in e^{iν}: what cos(kν) @ cosine + sin(kν) @ sine gives
-    (to rounding, |e^{iν}| = 1), without a cosine and a sine per term and anomaly."""
-    z = np.exp(1j * np.asarray(nu, dtype=float))
-    terms = np.asarray(cosine, dtype=float) - 1j * np.asarray(sine, dtype=float)
-    total = np.full(z.shape, terms[-1])
-    for term in terms[-2::-1]:
-        total = total * z + term
-    return total.real
-
-
 class _Thermostat:
     """The network's equations with an on/off heater on node ``index``, integrated over
     one orbit with event detection (see the module docstring)."""
@@ -300,7 +289,8 @@ class _Thermostat:
         i = self.index
         nu = self.omega * np.asarray(times, dtype=float)
         c = self.solar[piece, i]
-        q = c[0] + c[1] * np.cos(nu) + c[2] * np.sin(nu) + _series(nu, self.cosine[i], self.sine[i]) + self.constant[i]
+        q = (c[0] + c[1] * np.cos(nu) + c[2] * np.sin(nu) + trigonometric_series(nu, self.cosine[i], self.sine[i])
+             + self.constant[i])
         for j, power in self.called:
             if j == i:
                 q = q + np.asarray(power_at(power, nu), dtype=float)
@@ -637,12 +627,9 @@ def _single_node_network(spacecraft, radius, beta, environment, attitude, intern
 
 def _minimum_load(total):
     """min over the orbit of the single node's Q(t) (W), piece by piece (one-sided at
-    the jumps): sampled at 20 per degree (its series summed by :func:`_series`), then
-    polished by a bounded minimisation."""
+    the jumps): sampled at 20 per degree, then polished by a bounded minimisation."""
     nu, piece = total.sampled_pieces(samples_per_degree=20)
-    q = total.solar(nu, piece) + _series(nu, total.albedo_cosine, total.albedo_sine) + total.earth_ir   # Q(nu)
-    if total.earth_ir_cosine is not None:
-        q = q + _series(nu, total.earth_ir_cosine, total.earth_ir_sine)
+    q = total(nu, piece)
     j = int(np.argmin(q))
     lo, hi = nu[max(j - 1, 0)], nu[min(j + 1, len(nu) - 1)]
     if piece[max(j - 1, 0)] != piece[j]:

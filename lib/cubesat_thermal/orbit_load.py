@@ -62,7 +62,7 @@ from .attitude import face_normals_local, resolve_attitude
 from .constants import TWO_PI
 from .environment import PAPER, Environment, valid_environment
 from .fluxes import orbit_frame_factors, orientation_factors
-from .fourier import trigonometric_interpolant
+from .fourier import trigonometric_interpolant, trigonometric_series
 from .orbit import (
     CircularOrbit,
     check_betas,
@@ -217,8 +217,7 @@ class OrbitHeatLoad:
             key = hash((nu.shape, nu.tobytes(), self.albedo_cosine.tobytes(), self.albedo_sine.tobytes()))
             if key in _KEPT_ALBEDO:
                 return _KEPT_ALBEDO[key].copy()
-        kn = nu[..., None] * np.arange(len(self.albedo_cosine))
-        albedo = np.cos(kn) @ self.albedo_cosine + np.sin(kn) @ self.albedo_sine
+        albedo = trigonometric_series(nu, self.albedo_cosine, self.albedo_sine)
         if key is not None:
             if len(_KEPT_ALBEDO) >= 4:
                 del _KEPT_ALBEDO[next(iter(_KEPT_ALBEDO))]
@@ -267,8 +266,7 @@ class OrbitHeatLoad:
         nu = np.asarray(true_anomaly, dtype=float)
         if self.earth_ir_cosine is None:
             return np.zeros_like(nu)
-        kn = nu[..., None] * np.arange(len(self.earth_ir_cosine))
-        return np.cos(kn) @ self.earth_ir_cosine + np.sin(kn) @ self.earth_ir_sine
+        return trigonometric_series(nu, self.earth_ir_cosine, self.earth_ir_sine)
 
     @property
     def mean(self):
