@@ -39,7 +39,7 @@ from IPython.display import display
 
 from ..finishes import FINISHES, finish
 
-__all__ = ["CUSTOM_FINISH", "Explorer", "TIMINGS", "finish_controls", "finish_options", "slider"]
+__all__ = ["CUSTOM_FINISH", "Explorer", "TIMINGS", "enable_when", "finish_controls", "finish_options", "slider"]
 
 #: One dict per refresh, oldest first: ``seq`` (a running count), ``explorer`` (the
 #: class name), ``compute``, ``draw`` (artists' update and the Agg draw or blit),
@@ -47,6 +47,19 @@ __all__ = ["CUSTOM_FINISH", "Explorer", "TIMINGS", "finish_controls", "finish_op
 #: (False while the refresh runs, and after one an exception other than ValueError ended).
 TIMINGS = collections.deque(maxlen=5000)
 _SEQUENCE = itertools.count(1)
+
+
+def enable_when(controls, name, other, active):
+    """Keep control ``name`` of ``controls`` (a dict of widgets) enabled only while
+    ``active(value)`` holds for the value of control ``other``, disabled otherwise (a
+    control the state of another makes inert: a student cannot move what changes
+    nothing). Call it before the explorer is built, so that the state is set before the
+    explorer's own observer refreshes."""
+    def update(change=None):
+        controls[name].disabled = not active(controls[other].value)
+
+    controls[other].observe(update, names="value")
+    update()
 
 
 def slider(description, value, low, high, step, unit="", readout_format=".2f"):

@@ -44,7 +44,7 @@ from ..thermal import periodic_temperature
 from ..two_node import two_node_year, warm_periodic
 from ..units import celsius
 from ..viewfactors import albedo_view_factor, earth_ir_view_factor
-from .base import Explorer, slider
+from .base import Explorer, enable_when, slider
 
 __all__ = ["RayTracingExplorer", "InsulationExplorer", "RealSunExplorer", "log_slider"]
 
@@ -109,13 +109,9 @@ class RayTracingExplorer(Explorer):
         }
         self._rays = {}
         self._exact = {}
-        controls["true_anomaly"].disabled = quantity != "albedo"
-        controls["quantity"].observe(self._quantity_changed, names="value")   # before the refresh's observer
+        # the true anomaly matters to the albedo alone
+        enable_when(controls, "true_anomaly", "quantity", lambda quantity: quantity == "albedo")
         super().__init__(controls, draw=draw)
-
-    def _quantity_changed(self, change):
-        """The true anomaly matters to the albedo alone: enabled only for it."""
-        self.controls["true_anomaly"].disabled = change["new"] != "albedo"
 
     def clear_cache(self):
         """Forget the rays and quadratures kept (the next change traces afresh)."""

@@ -14,7 +14,7 @@ from ..plots.report import ReportLive
 from ..report import thermal_report
 from ..spacecraft import FACE_NAMES, cubesat
 from ..units import celsius
-from .base import CUSTOM_FINISH, Explorer, finish_controls, slider
+from .base import CUSTOM_FINISH, Explorer, enable_when, finish_controls, slider
 
 __all__ = ["HEAT_CAPACITY_PER_U", "OwnCubeSatExplorer", "REPORTS_KEPT", "box"]
 
@@ -34,14 +34,6 @@ def box(size, alpha_u, eps_u):
     cells = {name: 0.6 for name in FACE_NAMES if name != "bottom"}
     sat = cubesat(SIZES[size], absorptivity=alpha_u, emissivity=eps_u, cells=cells)
     return sat, HEAT_CAPACITY_PER_U * int(np.prod(SIZES[size]))
-
-
-def _orbit_sliders(controls):
-    """Only the slider the orbit reads can be moved: the LTAN of a Sun-synchronous
-    orbit, the inclination of an inclined one (the other is disabled)."""
-    sso = controls["orbit"].value == "Sun-synchronous"
-    controls["ltan"].disabled = not sso
-    controls["inclination_deg"].disabled = sso
 
 
 class OwnCubeSatExplorer(Explorer):
@@ -72,8 +64,9 @@ class OwnCubeSatExplorer(Explorer):
                                          description="attitude"),
         }
         self._reports = collections.OrderedDict()
-        controls["orbit"].observe(lambda change: _orbit_sliders(controls), names="value")
-        _orbit_sliders(controls)
+        # only the slider the orbit reads can be moved
+        enable_when(controls, "ltan", "orbit", lambda orbit: orbit == "Sun-synchronous")
+        enable_when(controls, "inclination_deg", "orbit", lambda orbit: orbit != "Sun-synchronous")
         super().__init__(controls, draw=draw)
 
     def compute(self, size, alpha_u, eps_u, altitude_km, orbit, ltan, inclination_deg, attitude):
