@@ -458,12 +458,13 @@ def load_geometries(spacecraft, radius, betas, albedo_samples=ALBEDO_SAMPLES, en
     albedo_samples = check_albedo_samples(albedo_samples)
     environment = valid_environment(environment)
     albedo = np.broadcast_to(environment.albedo_at(betas), betas.shape).tolist()
-    orientation = resolve_attitude(attitude, spacecraft, float(betas[0]))
+    betas = betas.tolist()
+    orientation = resolve_attitude(attitude, spacecraft, betas[0])
     if orientation.frame == "orbit":          # the missing unit-sky geometries built together
-        _build_unit_geometries(spacecraft, orientation, radius, betas.tolist(), albedo_samples)
+        _build_unit_geometries(spacecraft, orientation, radius, betas, albedo_samples)
     geometries = []
-    for beta, reflectance in zip(betas.tolist(), albedo):
-        if orientation.frame == "inertial":                         # only Sun-pointing turns with β
+    for i, (beta, reflectance) in enumerate(zip(betas, albedo)):
+        if i and orientation.frame == "inertial":                   # only Sun-pointing turns with β
             orientation = resolve_attitude(attitude, spacecraft, beta)
         scales = (environment.solar_irradiance, reflectance, environment.earth_ir)
         geometries.append(_kept_geometry(spacecraft, orientation, radius, beta, albedo_samples, scales))
