@@ -1,11 +1,14 @@
 """heat_loads for one orbit (360 anomalies) at several β, beside the naive way: a
-fresh adaptive 2-D quadrature of Eq 22 (scipy dblquad) for every face and anomaly."""
+fresh adaptive 2-D quadrature of Eq 22 (scipy dblquad) for every face and anomaly; and
+the albedo view factors of a whole β sweep (what a new orbit radius costs an explorer),
+in blocks of viewfactors.ALBEDO_BLOCK points against all in one block."""
 
 import numpy as np
 from scipy import integrate
 
 import cubesat_thermal as ct
 from cubesat_thermal import constants as k
+from cubesat_thermal import viewfactors
 from cubesat_thermal.attitude import face_normals_local
 
 R = 7110e3
@@ -40,3 +43,24 @@ def cases():
     sample = np.radians([10.0, 70.0, 100.0])
     yield ("naive dblquad per face and anomaly, 360 anomalies (from 3)",
            lambda: naive_albedo(sample), "vs heat_loads, 360 anomalies, beta = 0 deg", 360 / len(sample))
+    yield from sweep_cases()
+
+
+def sweep_albedo_factors(block=None):
+    """The six faces' albedo view factors at 33 anomalies (0 to π) and 31 β (0 to 90°,
+    3° apart): a chapter 12 sweep. ``block`` in place of ALBEDO_BLOCK for the call."""
+    normals = face_normals_local(SPACECRAFT)
+    sun = np.stack([ct.sun_direction_local(b, np.linspace(0.0, np.pi, 33)) for b in np.radians(np.arange(0, 91, 3.0))])
+    kept = viewfactors.ALBEDO_BLOCK
+    viewfactors.ALBEDO_BLOCK = block or kept
+    try:
+        return ct.albedo_view_factor(normals, sun[..., None, :], R)
+    finally:
+        viewfactors.ALBEDO_BLOCK = kept
+
+
+def sweep_cases():
+    yield ("albedo factors, 31 beta x 33 anomalies x 6 faces", sweep_albedo_factors,
+           f"in blocks of {viewfactors.ALBEDO_BLOCK} points")
+    yield ("albedo factors, the same sweep in one block", lambda: sweep_albedo_factors(10**12),
+           "against the blocks above")

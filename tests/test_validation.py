@@ -81,3 +81,29 @@ def test_spacecraft_argument_checked():
 def test_orbit_inclination_checked():
     with pytest.raises(ValueError, match="inclination"):
         ct.CircularOrbit(R, inclination=4.0)
+
+
+_VALUES = [0.0, 1e-300, 0.5, 1.0, 1.0000000001, -0.0, -1e-9, 2, 0, 1, True, False, float("nan"), float("inf"),
+           -float("inf"), np.float64(0.25), np.float64("nan"), np.float32(0.5), np.int64(1)]
+
+
+@pytest.mark.parametrize("high", [1.0, np.inf])
+@pytest.mark.parametrize("low_open,high_open", [(False, False), (True, False), (False, True), (True, True)])
+def test_a_plain_number_is_checked_as_its_array_is(low_open, high_open, high):
+    """One number takes a shortcut past NumPy; it must accept, refuse and word the refusal
+    exactly as the same number made an array does (the way every array goes)."""
+    from cubesat_thermal._validation import in_range, scalar
+
+    def outcome(check, value, shown):
+        try:
+            return "ok", float(check("x", value, 0.0, high, low_open=low_open, high_open=high_open))
+        except ValueError as error:                     # the array is shown as an array
+            return "error", str(error).replace(repr(value), repr(shown))
+
+    for value in _VALUES:
+        for check in (scalar, in_range):
+            plain, array = outcome(check, value, value), outcome(check, np.asarray(value), value)
+            assert plain == array, (check.__name__, value)
+    assert outcome(scalar, 0.0, 0.0)[0] == ("error" if low_open else "ok")
+    assert outcome(scalar, 1.0, 1.0)[0] == ("error" if high_open and high == 1.0 else "ok")
+    assert outcome(scalar, np.inf, np.inf)[0] == "error"

@@ -124,3 +124,22 @@ def test_ir_factor_at_the_exact_edge_of_the_full_view():
         h = radius / k.EARTH_RADIUS
         edge = np.pi / 2 - np.arcsin(1.0 / h)
         assert float(ct.earth_ir_view_factor(edge, radius)) == pytest.approx(np.cos(edge) / h**2, rel=1e-12)
+
+
+@pytest.mark.parametrize("radius", [6378e3 + 300e3, R, 6378e3 + 20000e3])
+def test_albedo_in_blocks_is_the_albedo_in_one(radius, monkeypatch):
+    """Blocks of rows (ALBEDO_BLOCK) are a matter of speed: any block gives the same view
+    factors, for faces of every tilt and Suns of every zenith angle."""
+    from cubesat_thermal import viewfactors
+
+    rng = np.random.default_rng(7)
+    normals, suns = (v / np.linalg.norm(v, axis=1)[:, None] for v in rng.normal(size=(2, 60, 3)))
+    box = np.array([[0, 0, -1.0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0], [0, 0, 1.0]])
+    normals = np.concatenate([normals, box])
+    monkeypatch.setattr(viewfactors, "ALBEDO_BLOCK", 10**12)
+    whole = ct.albedo_view_factor(normals[:, None], suns[None], radius)
+    assert np.count_nonzero(whole) > 1000                       # lit, partly lit and dark rows
+    for block in (1, 97, 4000):
+        monkeypatch.setattr(viewfactors, "ALBEDO_BLOCK", block)
+        np.testing.assert_allclose(ct.albedo_view_factor(normals[:, None], suns[None], radius), whole,
+                                   rtol=1e-13, atol=1e-16)

@@ -22,8 +22,25 @@ def real_array(name, value):
     return arr
 
 
+#: Python and NumPy floats and ints (not bools): checked without making an array first.
+_PLAIN_NUMBERS = (float, int, np.float64)
+
+
+def _plainly_in(value, low, high, low_open, high_open):
+    """Whether a plain number ``value`` lies in the range: the checks of
+    :func:`in_range` on one number, without NumPy's reductions (most checks are of one
+    number, made many times a sweep). False sends it the slow way, which words the error."""
+    if type(value) not in _PLAIN_NUMBERS:
+        return False
+    value = float(value)
+    return (math.isfinite(value) and (value > low if low_open else value >= low)
+            and (value < high if high_open else value <= high))
+
+
 def in_range(name, value, low, high, *, low_open=False, high_open=False, unit=""):
     """Check ``low <= value <= high`` (``<`` on an open end), elementwise; returns the array."""
+    if _plainly_in(value, low, high, low_open, high_open):
+        return np.array(float(value))
     arr = real_array(name, value)
     too_low = arr <= low if low_open else arr < low
     too_high = arr >= high if high_open else arr > high
@@ -39,6 +56,8 @@ def in_range(name, value, low, high, *, low_open=False, high_open=False, unit=""
 
 def scalar(name, value, low, high, **kwargs):
     """A single real number in the given range, as a Python float."""
+    if _plainly_in(value, low, high, kwargs.get("low_open", False), kwargs.get("high_open", False)):
+        return float(value)
     arr = in_range(name, value, low, high, **kwargs)
     if arr.ndim != 0:
         raise ValueError(f"{name} must be a single number, got an array of shape {arr.shape}")

@@ -162,9 +162,27 @@ def albedo_view_factor(normal, sun, radius):
     return out.reshape(shape[:-1])
 
 
+#: Quadrature points (rows × pieces × nodes) of the albedo integral evaluated at once:
+#: a block's temporaries then stay in the processor's cache, where a whole sweep's (a
+#: hundred thousand points and more) would not, and the sweep runs about a third faster
+#: (``benchmarks/bench_fluxes.py``). Rows are independent, so the result does not depend
+#: on the block.
+ALBEDO_BLOCK = 6_000
+
+
 def _cap_integral(n, s, h, clip_sun):
     """Eq 22 for rows of normals n and sun vectors s, (m, 3) each; with ``clip_sun``
-    False the factor cos b_E is kept where negative (used for the linear, all-lit case)."""
+    False the factor cos b_E is kept where negative (used for the linear, all-lit case).
+    Evaluated in blocks of rows (:data:`ALBEDO_BLOCK`)."""
+    pieces = len(_geometric_mesh(np.log(h), np.arccos(1.0 / h))) + 3          # at most
+    rows = max(ALBEDO_BLOCK // (pieces * ALBEDO_NODES), 1)
+    if len(n) <= rows:
+        return _cap_block(n, s, h, clip_sun)
+    return np.concatenate([_cap_block(n[i:i + rows], s[i:i + rows], h, clip_sun) for i in range(0, len(n), rows)])
+
+
+def _cap_block(n, s, h, clip_sun):
+    """:func:`_cap_integral` of one block of rows."""
     theta_max = np.arccos(1.0 / h)
     eta = np.pi / 2 - theta_max
     zeta = np.arccos(np.clip(s[:, 2], -1.0, 1.0))
@@ -178,7 +196,9 @@ def _cap_integral(n, s, h, clip_sun):
     theta_face = np.where(alpha < eta, np.arcsin(np.clip(h * np.sin(alpha), -1, 1)) - alpha, theta_max)
     mesh = _geometric_mesh(np.log(h), theta_max)
     columns = [np.zeros((len(n), 1)), np.broadcast_to(mesh, (len(n), len(mesh))), np.full((len(n), 1), theta_max)]
-    columns += [split[:, None] for split in (theta_sun, theta_face) if np.any(split < theta_max)]
+    # A split at 0 or at θ_M is no split: a column of those alone (the faces of a box in
+    # velocity-nadir attitude, whose horizons cut no ring) would add only empty pieces.
+    columns += [split[:, None] for split in (theta_sun, theta_face) if np.any((split > 0.0) & (split < theta_max))]
     edges = np.sort(np.concatenate(columns, axis=1), axis=1)
     widths = np.diff(edges, axis=1)                               # (m, pieces)
     theta = edges[:, :-1, None] + widths[:, :, None] * _X         # (m, pieces, q)

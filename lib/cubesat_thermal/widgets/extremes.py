@@ -129,7 +129,9 @@ class ExtremesExplorer(Explorer):
     title = "Temperature extremes over the mission: surface finish and orbit"
 
     #: The β sweep is computed in this many pieces, one step of the progress bar each.
-    SWEEP_CHUNKS = 6
+    #: Few: each piece evaluates its view factors and loads on its own, so a sweep in six
+    #: pieces took a third longer than one in two (74 against 57 ms for a new altitude).
+    SWEEP_CHUNKS = 2
 
     #: How many β sweeps (optics and altitude) to keep.
     CACHE_SIZE = 12
