@@ -18,6 +18,7 @@ from matplotlib.figure import Figure  # noqa: E402
 from PIL import Image  # noqa: E402
 
 from cubesat_thermal.plots import beta_year as plots_beta_year  # noqa: E402
+from cubesat_thermal.plots import live as plots_live  # noqa: E402
 from cubesat_thermal.plots.extremes import steady_limits  # noqa: E402
 from cubesat_thermal.plots.style import month_axis  # noqa: E402
 from cubesat_thermal.power import orbit_mean_harvested_power  # noqa: E402
@@ -36,7 +37,7 @@ def drawn_afresh(live, monkeypatch):
     anew, then the moving artists over it), every artist drawn by matplotlib (no kept
     pixels)."""
     with monkeypatch.context() as m:
-        m.setattr(plots_beta_year._Stamp, "draw", lambda self, renderer, key, draw: draw(renderer))
+        m.setattr(plots_live.Stamp, "draw", lambda self, renderer, key, draw: draw(renderer))
         live._background = None
         png = live.png()
         assert live.last_timing["full"]
@@ -70,7 +71,7 @@ def test_kept_pixels_draw_what_matplotlib_draws(monkeypatch):
     canvas.draw()                          # the second from kept pixels
     kept = np.asarray(canvas.buffer_rgba()).astype(int)
     with monkeypatch.context() as m:
-        m.setattr(plots_beta_year._Stamp, "draw", lambda self, renderer, key, draw: draw(renderer))
+        m.setattr(plots_live.Stamp, "draw", lambda self, renderer, key, draw: draw(renderer))
         canvas.draw()
         plain = np.asarray(canvas.buffer_rgba()).astype(int)
     assert np.abs(kept - plain).max() <= 2

@@ -21,14 +21,13 @@ what-if for the figure that takes β apart; its unmodified curve equals ``beta_a
 import datetime as _dt
 
 import numpy as np
-from matplotlib.backends.backend_agg import RendererAgg
 from matplotlib.legend import Legend
 from matplotlib.patches import Arc, Circle, Rectangle
 from matplotlib.text import Text
 
 from .. import constants as k
 from ..seasons import beta_contributions
-from .live import LiveFigure, emptiest_place
+from .live import LiveFigure, Stamp, emptiest_place
 from .style import PALETTE, SOURCE_COLORS, SOURCE_LABELS, SUN_COLOR, WIDE, month_axis, new_figure
 
 __all__ = ["draw_beta_year", "BetaYearLive",
@@ -260,49 +259,13 @@ _LEGEND_PLACES = (("center right", (0.55, 1.0, 0.4, 0.58)), ("center left", (0.0
                   ("upper left", (0.0, 0.45, 0.78, 0.98)), ("lower left", (0.0, 0.45, 0.02, 0.2)))
 
 
-class _Stamp:
-    """The pixels of one drawing (a legend, a text, an axis), kept: drawn once on a
-    transparent canvas the size of the figure's, cut to what it covers, and then laid
-    over each later frame with one image draw, until its ``key`` changes. Laying the
-    kept pixels over a frame gives the frame the draw would have given (to a unit of
-    the 8-bit colour), at a fraction of the cost of drawing its text again; renderers
-    other than Agg draw afresh."""
-
-    def __init__(self):
-        self._key = None
-        self._image = None
-
-    def draw(self, renderer, key, draw):
-        if not isinstance(renderer, RendererAgg):
-            draw(renderer)
-            return
-        width, height = int(renderer.width), int(renderer.height)
-        key = (width, height, renderer.dpi, key)
-        if key != self._key:
-            canvas = RendererAgg(width, height, renderer.dpi)
-            draw(canvas)
-            rgba = np.asarray(canvas.buffer_rgba())
-            covered = rgba[..., 3] > 0
-            rows, cols = np.flatnonzero(covered.any(axis=1)), np.flatnonzero(covered.any(axis=0))
-            # the buffer's first row is the top; an image is drawn from its bottom row up
-            self._image = None if rows.size == 0 else (
-                rgba[rows[-1]:rows[0] - 1 if rows[0] else None:-1, cols[0]:cols[-1] + 1].copy(), int(cols[0]),
-                height - int(rows[-1]) - 1)
-            self._key = key
-        if self._image is not None:
-            image, x, y = self._image
-            gc = renderer.new_gc()
-            renderer.draw_image(gc, x, y, image)
-            gc.restore()
-
-
 class _StampedLegend(Legend):
-    """A legend drawn from its kept pixels (:class:`_Stamp`) while its texts, its place
-    and the axes' box stay the same."""
+    """A legend drawn from its kept pixels (:class:`~cubesat_thermal.plots.live.Stamp`)
+    while its texts, its place and the axes' box stay the same, in a whole draw too."""
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
-        self._stamp = _Stamp()
+        self._stamp = Stamp()
 
     def draw(self, renderer):
         if not self.get_visible():
@@ -320,7 +283,7 @@ class _StandIn(Text):
     def __init__(self, source):
         super().__init__()
         self.source = source
-        self._stamp = _Stamp()
+        self._stamp = Stamp()
         self.set_in_layout(False)
         source.draw = lambda renderer: None
 
@@ -356,9 +319,10 @@ def _month_ticks(launch, days):
 
 
 def _stamped_axes(axes, key):
-    """``axes`` (a secondary axis) drawn from its kept pixels (:class:`_Stamp`) while
-    ``key()`` (what its ticks and labels follow), its limits and its box stay the same."""
-    stamp, plain = _Stamp(), axes.draw
+    """``axes`` (a secondary axis) drawn from its kept pixels
+    (:class:`~cubesat_thermal.plots.live.Stamp`) while ``key()`` (what its ticks and
+    labels follow), its limits and its box stay the same."""
+    stamp, plain = Stamp(), axes.draw
 
     def draw(renderer):
         if axes.get_visible():

@@ -20,8 +20,11 @@ limits or anything not named changes (a text, a line's data, a patch's outline, 
 number of artists), so a title, a legend entry or a rescaled axis is never stale, and an
 artist left unnamed only costs a full draw when it moves. Animated artists are drawn
 above the static ones, in their own z-order, and a legend that lies over the data of
-their axes above them all, as in a whole draw. Outside :meth:`~LiveFigure.png` nothing is
-animated, so the same figure saved or displayed by other means is drawn whole.
+their axes above them all, as in a whole draw. A legend or a text among them that has
+not changed since the last frame is not laid out and rendered again: the pixels a
+:class:`Stamp` kept of it are laid over the frame (text is most of a frame's drawing).
+Outside :meth:`~LiveFigure.png` nothing is animated, so the same figure saved or
+displayed by other means is drawn whole.
 
 >>> import numpy as np
 >>> from cubesat_thermal.plots.live import LiveFigure
@@ -47,16 +50,19 @@ import io
 import time
 
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
+from matplotlib.collections import Collection
 from matplotlib.figure import Figure
+from matplotlib.legend import Legend
 from matplotlib.lines import Line2D
+from matplotlib.offsetbox import OffsetBox
 from matplotlib.patches import Patch
-from matplotlib.text import Text
+from matplotlib.text import Annotation, Text
 from PIL import Image
 
 from .style import style_axes
 
-__all__ = ["LIVE_DPI", "LiveFigure", "emptiest_place", "redraw", "rounded_limits", "set_band"]
+__all__ = ["LIVE_DPI", "LiveFigure", "Stamp", "emptiest_place", "redraw", "rounded_limits", "set_band"]
 
 #: Pixels per inch of an explorer's figure: modest, so a frame renders and travels fast.
 LIVE_DPI = 88
@@ -79,6 +85,7 @@ class LiveFigure:
         self._animated = []
         self._background = None
         self._background_key = None
+        self._stamps = {}                   # id(artist) -> Stamp: see _draw_moving
         #: the last :meth:`png`'s cost, ms: ``draw`` (the Agg draw or blit), ``encode``
         #: (the PNG), and whether the whole figure was drawn (``full``)
         self.last_timing = None
@@ -167,7 +174,8 @@ class LiveFigure:
                     full = False
                 for artist in moving:
                     if artist.get_visible():
-                        self.figure.draw_artist(artist)
+                        self._draw_moving(artist)
+                self._stamps = {id(a): self._stamps[id(a)] for a in moving if id(a) in self._stamps}
             finally:
                 for artist in moving:
                     artist.set_animated(False)
@@ -179,6 +187,19 @@ class LiveFigure:
         self.last_timing = {"draw": (drawn - start) * 1e3, "encode": (time.perf_counter() - drawn) * 1e3,
                             "full": full}
         return buffer.getvalue()
+
+    def _draw_moving(self, artist):
+        """Draw ``artist`` over the picture: a legend or a text unchanged since its last
+        frame (:func:`_stamp_key`) from the pixels a :class:`Stamp` kept of it then,
+        anything else afresh."""
+        key = _stamp_key(artist)
+        if key is None:
+            self.figure.draw_artist(artist)
+            return
+        stamp = self._stamps.get(id(artist))
+        if stamp is None:
+            stamp = self._stamps[id(artist)] = Stamp()
+        stamp.draw(self.figure.canvas.get_renderer(), key, artist.draw)
 
     def _overflows(self):
         """Whether anything of an axes (tick labels, axis labels, title, legend) reaches
@@ -234,6 +255,91 @@ def _fingerprint(artist):
                               + [p.vertices.ravel() for p in paths[:64]] + [np.array([len(paths)], float),
                                  np.asarray(artist.get_facecolor(), dtype=float).ravel()])
     return id(artist), True, hash(np.ascontiguousarray(data, dtype=float).tobytes())
+
+
+class Stamp:
+    """The pixels of one drawing (a legend, a text, an axis), kept: drawn once on a
+    transparent canvas the size of the figure's, cut to what it covers, and then laid
+    over each later frame with one image draw, until its ``key`` changes. Laying the
+    kept pixels over a frame gives the frame the draw would have given (to a unit of
+    the 8-bit colour), at a fraction of the cost of drawing its text again; renderers
+    other than Agg draw afresh."""
+
+    def __init__(self):
+        self._key = None
+        self._image = None
+
+    def draw(self, renderer, key, draw):
+        """Lay the pixels ``draw(renderer)`` drew for ``key`` over ``renderer``'s canvas,
+        drawing them first if ``key`` is new."""
+        if not isinstance(renderer, RendererAgg):
+            draw(renderer)
+            return
+        width, height = int(renderer.width), int(renderer.height)
+        key = (width, height, renderer.dpi, key)
+        if key != self._key:
+            canvas = RendererAgg(width, height, renderer.dpi)
+            draw(canvas)
+            rgba = np.asarray(canvas.buffer_rgba())
+            covered = rgba[..., 3] > 0
+            rows, cols = np.flatnonzero(covered.any(axis=1)), np.flatnonzero(covered.any(axis=0))
+            # the buffer's first row is the top; an image is drawn from its bottom row up
+            self._image = None if rows.size == 0 else (
+                rgba[rows[-1]:rows[0] - 1 if rows[0] else None:-1, cols[0]:cols[-1] + 1].copy(), int(cols[0]),
+                height - int(rows[-1]) - 1)
+            self._key = key
+        if self._image is not None:
+            image, x, y = self._image
+            gc = renderer.new_gc()
+            renderer.draw_image(gc, x, y, image)
+            gc.restore()
+
+
+def _stamp_key(artist):
+    """What the picture of a legend or a text depends on: for each of its texts, lines
+    and patches (a legend's handles, its title and frame) its content, style and
+    transform; for a legend also where it is anchored and the figure's size. Two equal
+    keys draw the same pixels. None for anything else, for what may move without a
+    change of its own (a legend placed "best" follows the data, an annotation's arrow
+    its point), for a text in a box, and for an artist that keeps its own
+    :class:`Stamp`."""
+    if hasattr(artist, "_stamp"):
+        return None
+    if isinstance(artist, Legend):
+        if artist._loc == 0:
+            return None
+        parts = [a for a in artist.findobj() if a is not artist]
+        anchor = (artist._loc, artist.get_bbox_to_anchor().bounds, artist.figure.bbox.bounds)
+    elif isinstance(artist, Text) and not isinstance(artist, Annotation):
+        parts, anchor = [artist], ()
+    else:
+        return None
+    key = [id(artist), anchor]
+    for part in parts:
+        common = (type(part).__name__, part.get_visible(), part.get_alpha(), part.get_zorder(),
+                  part.get_transform().get_matrix().tobytes(), part.get_clip_on())
+        if isinstance(part, Text):
+            if part.get_bbox_patch() is not None:
+                return None
+            key.append(common + (part.get_text(), part.get_position(), str(part.get_color()),
+                                 hash(part.get_fontproperties()), part.get_rotation(), part.get_ha(),
+                                 part.get_va(), part.get_linespacing()))
+        elif isinstance(part, (Line2D, Patch, Collection)):
+            key.append(common + _fingerprint(part)[1:] + _style(part))
+        elif not isinstance(part, OffsetBox):               # a container: its parts are listed
+            return None
+    return tuple(key)
+
+
+def _style(artist):
+    """The colours and line style of a line, patch or collection, as a hashable tuple."""
+    if isinstance(artist, Line2D):
+        return (str(artist.get_color()), str(artist.get_linestyle()), artist.get_linewidth(),
+                str(artist.get_marker()), artist.get_markersize(), str(artist.get_markerfacecolor()),
+                str(artist.get_markeredgecolor()))
+    edge = np.asarray(artist.get_edgecolor(), dtype=float).ravel()
+    return (tuple(edge), str(artist.get_linestyle()), tuple(np.atleast_1d(artist.get_linewidth())),
+            str(getattr(artist, "get_hatch", lambda: None)()))
 
 
 def rounded_limits(low, high, unit, pad=0.06, keep=None):
