@@ -262,12 +262,15 @@ class Stamp:
     transparent canvas the size of the figure's, cut to what it covers, and then laid
     over each later frame with one image draw, until its ``key`` changes. Laying the
     kept pixels over a frame gives the frame the draw would have given (to a unit of
-    the 8-bit colour), at a fraction of the cost of drawing its text again; renderers
+    the 8-bit colour), at a fraction of the cost of drawing its text again. A drawing
+    is kept only once its key has come twice running: one that changes at every frame
+    (a text giving the slider's value) is drawn afresh, at no extra cost. Renderers
     other than Agg draw afresh."""
 
     def __init__(self):
         self._key = None
         self._image = None
+        self._last = None                 # the key of the last frame, drawn afresh
 
     def draw(self, renderer, key, draw):
         """Lay the pixels ``draw(renderer)`` drew for ``key`` over ``renderer``'s canvas,
@@ -277,6 +280,10 @@ class Stamp:
             return
         width, height = int(renderer.width), int(renderer.height)
         key = (width, height, renderer.dpi, key)
+        if key != self._key and key != self._last:
+            self._last = key
+            draw(renderer)
+            return
         if key != self._key:
             canvas = RendererAgg(width, height, renderer.dpi)
             draw(canvas)
