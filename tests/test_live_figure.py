@@ -121,3 +121,30 @@ def test_an_artist_left_out_of_animate_is_never_stale():
     live.band.set_x(0.5)
     live.png()
     assert live._background is not kept
+
+
+@pytest.mark.parametrize("name", ["OwnCubeSatExplorer", "ExtremesExplorer", "AlbedoExplorer", "InsulationExplorer",
+                                  "LinearisationExplorer"])
+def test_legends_and_texts_laid_over_from_kept_pixels_are_the_ones_drawn(name, monkeypatch):
+    """A legend or text unchanged since the last frame is laid over from the pixels a
+    Stamp kept of it: the frame is the one drawing it afresh gives, to a unit or two of
+    the 8-bit colour, pixel for pixel (no shift), and the stamps are used."""
+    from cubesat_thermal.plots import live as plots_live
+
+    explorers = [getattr(w, name)(), getattr(w, name)()]
+    monkeypatch.setattr(plots_live, "_stamp_key", lambda artist: None, raising=True)
+    plain = explorers[1]
+    monkeypatch.undo()
+    stamped = explorers[0]
+    used = 0
+    for control, value in MOVES[name][:4] * 2:
+        frames = []
+        for explorer, stamps in ((stamped, True), (plain, False)):
+            if not stamps:
+                monkeypatch.setattr(plots_live, "_stamp_key", lambda artist: None)
+            explorer.step(**{control: value})
+            monkeypatch.undo()
+            frames.append(_pixels(explorer.png))
+        assert abs(frames[0] - frames[1]).max() <= 2, (control, value)
+        used += sum(stamp._image is not None for stamp in stamped.live._stamps.values())
+    assert used, "no legend or text was laid over from kept pixels"
