@@ -126,11 +126,11 @@ def test_optics_or_altitude_change_computes_a_new_sweep(fresh):
     fresh.controls["alpha_u"].value = 0.5
     assert fresh.sweep_calls == calls + 2                            # both back from the cache
     assert fresh.progress.layout.display == "none"                   # hidden after every sweep
-    assert fresh.progress.value == fresh.progress.max
 
 
-def test_progress_bar_shows_during_a_new_sweep(monkeypatch):
+def test_progress_bar_shows_during_a_new_sweep_that_runs_long(monkeypatch):
     explorer = ExtremesExplorer(draw=False)
+    monkeypatch.setattr(explorer, "PROGRESS_AFTER", 0.0)            # every sweep "runs long"
     seen = []
     original = ct.thermal.extremes_vs_beta
 
@@ -142,6 +142,21 @@ def test_progress_bar_shows_during_a_new_sweep(monkeypatch):
     explorer.controls["eps_u"].value = 0.2
     assert [value for _, value in seen] == list(range(explorer.SWEEP_CHUNKS))
     assert all(display != "none" for display, _ in seen)
+    assert explorer.progress.layout.display == "none"
+    assert explorer.progress.value == explorer.progress.max
+
+
+def test_a_quick_sweep_never_shows_the_progress_bar(monkeypatch):
+    """Below PROGRESS_AFTER the bar is not touched: no layout change in the page."""
+    explorer = ExtremesExplorer(draw=False)
+    monkeypatch.setattr(explorer, "PROGRESS_AFTER", float("inf"))
+    changes = []
+    explorer.progress.layout.observe(lambda change: changes.append(change["new"]), "display")
+    explorer.progress.observe(lambda change: changes.append(change["new"]), "value")
+    calls = explorer.sweep_calls
+    explorer.controls["eps_u"].value = 0.21
+    explorer.controls["altitude"].value = 640.0
+    assert explorer.sweep_calls == calls + 2 and changes == []
     assert explorer.progress.layout.display == "none"
 
 

@@ -32,10 +32,11 @@ the paper's finish 0.6 K), the book's 0.5° grid by up to 1.6 K (at the paper's 
 its composition with the sweep, T_min(t) = T_min(|β(t)|) by linear interpolation on
 the grid — the composition :func:`yearly_extremes` makes — are redone on every change.
 So moving the inclination, the RAAN or the launch date costs milliseconds, and a new
-sweep shows a progress bar while it runs.
+sweep that runs long (a slow machine) shows a progress bar while it runs.
 """
 
 import datetime as _dt
+import time
 from collections import OrderedDict
 
 import ipywidgets as widgets
@@ -133,6 +134,11 @@ class ExtremesExplorer(Explorer):
     #: pieces took a third longer than one in two (74 against 57 ms for a new altitude).
     SWEEP_CHUNKS = 2
 
+    #: The progress bar shows only once a sweep has run this long, s: a quick sweep (a
+    #: new altitude takes about a tenth of a second) would flash it and make the page lay
+    #: itself out twice more in that step.
+    PROGRESS_AFTER = 0.3
+
     #: How many β sweeps (optics and altitude) to keep.
     CACHE_SIZE = 12
 
@@ -205,8 +211,8 @@ class ExtremesExplorer(Explorer):
         named as the controls name them (:data:`POWER_OPTIONS`, :data:`ENVIRONMENTS`),
         over :func:`preview_beta_grid` (ξ included), computed once and kept. Returns
         ``(sweep, reused)``; the sweep carries ``harvest``, the orbit-mean harvested
-        power at each β of its grid (W). While it is computed the progress bar shows,
-        one step per piece of the grid, and hides afterwards."""
+        power at each β of its grid (W). Once it has run :data:`PROGRESS_AFTER` seconds
+        the progress bar shows, one step per piece of the grid, and hides afterwards."""
         radius = float(CircularOrbit(radius).radius)
         internal_power, env = POWER_OPTIONS[power][1], ENVIRONMENTS[environment]
         key = (float(eps_u), float(alpha_u), radius, power, environment)
@@ -217,17 +223,22 @@ class ExtremesExplorer(Explorer):
         grid = preview_beta_grid(radius)
         pieces = np.array_split(grid, self.SWEEP_CHUNKS)
         t_min, t_max = [], []
-        self.progress.value = 0
-        self.progress.layout.display = None
+        started, shown = time.perf_counter(), False
         try:
-            for piece in pieces:
+            for i, piece in enumerate(pieces):
+                if not shown and time.perf_counter() - started >= self.PROGRESS_AFTER:
+                    self.progress.value = i
+                    self.progress.layout.display = None
+                    shown = True
                 part = extremes_vs_beta(spacecraft, radius, piece, self.heat_capacity, environment=env,
                                         internal_power=internal_power)
                 t_min.append(part.t_min)
                 t_max.append(part.t_max)
-                self.progress.value += 1
+                if shown:
+                    self.progress.value = i + 1
         finally:
-            self.progress.layout.display = "none"
+            if shown:
+                self.progress.layout.display = "none"
         self.sweep_calls += 1
         result = TemperatureExtremes(beta=grid, t_min=np.concatenate(t_min), t_max=np.concatenate(t_max))
         # the harvest depends on the cells alone (their faces and electric fractions), not
