@@ -447,7 +447,7 @@ def load_geometry(spacecraft, radius, beta, albedo_samples=ALBEDO_SAMPLES, envir
     environment = valid_environment(environment)
     orientation = resolve_attitude(attitude, spacecraft, beta)           # checks the spacecraft too
     scales = (environment.solar_irradiance, environment.albedo_at(beta), environment.earth_ir)
-    return _kept_geometry(spacecraft, orientation, radius, beta, albedo_samples, scales)
+    return _kept_geometry(spacecraft, _body_key(spacecraft), orientation, radius, beta, albedo_samples, scales)
 
 
 def load_geometries(spacecraft, radius, betas, albedo_samples=ALBEDO_SAMPLES, environment=PAPER, attitude="nadir"):
@@ -460,28 +460,34 @@ def load_geometries(spacecraft, radius, betas, albedo_samples=ALBEDO_SAMPLES, en
     albedo = np.broadcast_to(environment.albedo_at(betas), betas.shape).tolist()
     betas = betas.tolist()
     orientation = resolve_attitude(attitude, spacecraft, betas[0])
+    body = _body_key(spacecraft)
     if orientation.frame == "orbit":          # the missing unit-sky geometries built together
-        _build_unit_geometries(spacecraft, orientation, radius, betas, albedo_samples)
+        _build_unit_geometries(spacecraft, body, orientation, radius, betas, albedo_samples)
     geometries = []
     for i, (beta, reflectance) in enumerate(zip(betas, albedo)):
         if i and orientation.frame == "inertial":                   # only Sun-pointing turns with β
             orientation = resolve_attitude(attitude, spacecraft, beta)
         scales = (environment.solar_irradiance, reflectance, environment.earth_ir)
-        geometries.append(_kept_geometry(spacecraft, orientation, radius, beta, albedo_samples, scales))
+        geometries.append(_kept_geometry(spacecraft, body, orientation, radius, beta, albedo_samples, scales))
     return geometries
 
 
-def _unit_key(spacecraft, orientation, radius, beta, albedo_samples):
-    return (spacecraft.areas.tobytes(), spacecraft.normals.tobytes(), radius, beta, albedo_samples, orientation.key)
+def _body_key(spacecraft):
+    """What of ``spacecraft`` its geometries depend on: its faces' areas and normals."""
+    return spacecraft.areas.tobytes(), spacecraft.normals.tobytes()
 
 
-def _build_unit_geometries(spacecraft, orientation, radius, betas, albedo_samples):
+def _unit_key(body, orientation, radius, beta, albedo_samples):
+    return (*body, radius, beta, albedo_samples, orientation.key)
+
+
+def _build_unit_geometries(spacecraft, body, orientation, radius, betas, albedo_samples):
     """Build and keep the unit-sky geometries of faces fixed in the orbit frame
     (``orientation``) missing at the β of ``betas``, their view factors evaluated over
-    every missing (β, ν) at once."""
+    every missing (β, ν) at once. ``body`` is :func:`_body_key` of ``spacecraft``."""
+    orientation_key = orientation.key
     missing = list(dict.fromkeys(b for b in betas
-                                 if _unit_key(spacecraft, orientation, radius, b, albedo_samples)
-                                 not in _UNIT_GEOMETRIES))
+                                 if (*body, radius, b, albedo_samples, orientation_key) not in _UNIT_GEOMETRIES))
     if len(missing) < 2:
         return
     at = _sampled_anomalies(orientation, albedo_samples)
@@ -489,14 +495,15 @@ def _build_unit_geometries(spacecraft, orientation, radius, betas, albedo_sample
     for beta, sampled in zip(missing, factors, strict=True):
         unit = _geometry(spacecraft.areas.copy(), spacecraft.normals.copy(), orientation, radius, beta,
                          albedo_samples, UNIT_SKY, sampled)
-        _keep(_UNIT_GEOMETRIES, _unit_key(spacecraft, orientation, radius, beta, albedo_samples), _read_only(unit))
+        _keep(_UNIT_GEOMETRIES, _unit_key(body, orientation, radius, beta, albedo_samples), _read_only(unit))
 
 
-def _kept_geometry(spacecraft, orientation, radius, beta, albedo_samples, scales):
+def _kept_geometry(spacecraft, body, orientation, radius, beta, albedo_samples, scales):
     """The kept geometry for checked inputs, else built and kept: the sky's three
     intensities ``scales`` (I_s, the albedo at β, I_E) scale the kept unit-sky geometry
-    of the same faces, orbit and attitude."""
-    shape = _unit_key(spacecraft, orientation, radius, beta, albedo_samples)
+    of the same faces, orbit and attitude. ``body`` is :func:`_body_key` of
+    ``spacecraft``."""
+    shape = _unit_key(body, orientation, radius, beta, albedo_samples)
     key = shape + scales
     kept = _GEOMETRIES.get(key)
     if kept is not None:
