@@ -389,8 +389,10 @@ _CONTROLS_JS = """(r, sel) => Array.from(r.querySelectorAll(sel)).map(el => {
 #: says whether the new image's src equals the one before (a frame of an unchanged figure).
 ARM = """(root) => {
     const sel = '.widget-output img, .jupyter-widgets-output-area img';
+    // textContent, not innerText: innerText lays the page out, and this runs at every
+    // mutation of the explorer (a couple of hundred a step), in the path to the paint
     const readout = () => Array.from(root.querySelectorAll('.widget-html-content'))
-        .map(e => e.innerText).join('\\n');
+        .map(e => e.textContent).join('\\n');
     const img0 = root.querySelector(sel);
     const before = img0 ? img0.getAttribute('src') : null;
     const text0 = readout();
