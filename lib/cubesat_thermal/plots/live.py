@@ -48,6 +48,7 @@ True
 
 import io
 import time
+from collections import OrderedDict
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
@@ -85,7 +86,7 @@ class LiveFigure:
         self._animated = []
         self._background = None
         self._background_key = None
-        self._stamps = {}                   # id(artist) -> Stamp: see _draw_moving
+        self._stamps = OrderedDict()        # what is drawn (_stamp_key) -> Stamp: see _draw_moving
         #: the last :meth:`png`'s cost, ms: ``draw`` (the Agg draw or blit), ``encode``
         #: (the PNG), and whether the whole figure was drawn (``full``)
         self.last_timing = None
@@ -175,7 +176,6 @@ class LiveFigure:
                 for artist in moving:
                     if artist.get_visible():
                         self._draw_moving(artist)
-                self._stamps = {id(a): self._stamps[id(a)] for a in moving if id(a) in self._stamps}
             finally:
                 for artist in moving:
                     artist.set_animated(False)
@@ -188,17 +188,25 @@ class LiveFigure:
                             "full": full}
         return buffer.getvalue()
 
+    #: How many pictures of legends and texts a figure keeps (:meth:`_draw_moving`).
+    STAMPS_KEPT = 32
+
     def _draw_moving(self, artist):
-        """Draw ``artist`` over the picture: a legend or a text unchanged since its last
-        frame (:func:`_stamp_key`) from the pixels a :class:`Stamp` kept of it then,
-        anything else afresh."""
+        """Draw ``artist`` over the picture: a legend or a text drawn as it was in an
+        earlier frame (:func:`_stamp_key`: the same texts, styles and place, whichever
+        artist draws them; a legend made again with labels it had before) from the
+        pixels a :class:`Stamp` kept of it then, anything else afresh."""
         key = _stamp_key(artist)
         if key is None:
             self.figure.draw_artist(artist)
             return
-        stamp = self._stamps.get(id(artist))
+        stamp = self._stamps.get(key)
         if stamp is None:
-            stamp = self._stamps[id(artist)] = Stamp()
+            stamp = self._stamps[key] = Stamp()
+            if len(self._stamps) > self.STAMPS_KEPT:
+                self._stamps.popitem(last=False)
+        else:
+            self._stamps.move_to_end(key)
         stamp.draw(self.figure.canvas.get_renderer(), key, artist.draw)
 
     def _overflows(self):
@@ -321,7 +329,7 @@ def _stamp_key(artist):
         parts, anchor = [artist], ()
     else:
         return None
-    key = [id(artist), anchor]
+    key = [type(artist).__name__, anchor]
     for part in parts:
         common = (type(part).__name__, part.get_visible(), part.get_alpha(), part.get_zorder(),
                   part.get_transform().get_matrix().tobytes(), part.get_clip_on())
