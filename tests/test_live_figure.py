@@ -148,3 +148,28 @@ def test_legends_and_texts_laid_over_from_kept_pixels_are_the_ones_drawn(name, m
         assert abs(frames[0] - frames[1]).max() <= 2, (control, value)
         used += sum(stamp._image is not None for stamp in stamped.live._stamps.values())
     assert used, "no legend or text was laid over from kept pixels"
+
+
+@pytest.mark.parametrize("name", ["ExtremesExplorer", "OwnCubeSatExplorer", "EarthIRExplorer", "SolarExplorer",
+                                  "TemperatureExplorer"])
+def test_texts_laid_over_from_kept_pixels_are_the_ones_agg_draws(name, monkeypatch):
+    """A live figure's canvas keeps the pixels of the texts it draws (tick labels,
+    labels, titles, legends' texts) and lays them over again where a text is drawn
+    again as it was: every frame, whole or blitted, is the one plain Agg with no kept
+    pixels gives, to a unit or two of the 8-bit colour, pixel for pixel."""
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    from cubesat_thermal.plots import live as plots_live
+
+    kept, plain = getattr(w, name)(), getattr(w, name)()
+    for control, value in MOVES[name][:6]:
+        kept.step(**{control: value})
+        with monkeypatch.context() as m:
+            m.setattr(plots_live._KeptTextRenderer, "draw_text", RendererAgg.draw_text)
+            m.setattr(plots_live, "_stamp_key", lambda artist: None)
+            plain.step(**{control: value})
+        if kept.png is None:
+            assert plain.png is None
+            continue
+        assert abs(_pixels(kept.png) - _pixels(plain.png)).max() <= 2, (control, value)
+    assert len(kept.live.figure.canvas.get_renderer()._texts) > 10

@@ -23,6 +23,8 @@ above the static ones, in their own z-order, and a legend that lies over the dat
 their axes above them all, as in a whole draw. A legend or a text among them that has
 not changed since the last frame is not laid out and rendered again: the pixels a
 :class:`Stamp` kept of it are laid over the frame (text is most of a frame's drawing).
+The canvas itself keeps the pixels of every text it draws, so a whole redraw lays its
+unchanged tick labels, labels and titles over from them too (:class:`_KeptTextRenderer`).
 Outside :meth:`~LiveFigure.png` nothing is animated, so the same figure saved or
 displayed by other means is drawn whole.
 
@@ -76,7 +78,7 @@ class LiveFigure:
 
     def __init__(self, size, nrows=1, ncols=1, dpi=LIVE_DPI, **subplot_kw):
         self.figure = Figure(figsize=size, dpi=dpi, layout="constrained")
-        FigureCanvasAgg(self.figure)
+        _KeptTextCanvas(self.figure)
         axes = self.figure.subplots(nrows, ncols, squeeze=False, **subplot_kw)
         for ax in axes.ravel():
             style_axes(ax)
@@ -216,8 +218,13 @@ class LiveFigure:
 
     def _reaches_out(self, axes):
         """Whether ``axes`` (its tick labels, labels, title and legend as now set) reaches
-        past the figure's edge."""
-        tight = axes.get_tightbbox(self.figure.canvas.get_renderer())
+        past the figure's edge. Artists clipped to a box inside the axes (curves, bands:
+        most of them) cannot, and are left out of the tight box, which would measure
+        each of them only to cut it back to the axes (the same box, in a fraction of the
+        time: a third of a whole redraw in chapter 10)."""
+        inside = axes.bbox.extents
+        extra = [a for a in axes.get_default_bbox_extra_artists() if not _clipped_inside(a, inside)]
+        tight = axes.get_tightbbox(self.figure.canvas.get_renderer(), bbox_extra_artists=extra)
         box = self.figure.bbox
         return tight is not None and (tight.x0 < box.x0 - 0.5 or tight.x1 > box.x1 + 0.5
                                       or tight.y0 < box.y0 - 0.5 or tight.y1 > box.y1 + 0.5)
@@ -235,6 +242,18 @@ class LiveFigure:
     def size_pixels(self):
         width, height = self.figure.get_size_inches() * self.figure.dpi
         return int(round(width)), int(round(height))
+
+
+def _clipped_inside(artist, extents):
+    """Whether ``artist`` is clipped to a box (no clip path) within ``extents`` (x0, y0,
+    x1, y1, pixels): all it draws lies in that box."""
+    if not artist.get_clip_on() or artist.get_clip_path() is not None:
+        return False
+    box = artist.get_clip_box()
+    if box is None:
+        return False
+    x0, y0, x1, y1 = box.extents
+    return x0 >= extents[0] - 0.5 and y0 >= extents[1] - 0.5 and x1 <= extents[2] + 0.5 and y1 <= extents[3] + 0.5
 
 
 def redraw(ax, draw, *args, **kwargs):
@@ -265,20 +284,116 @@ def _fingerprint(artist):
     return id(artist), True, hash(np.ascontiguousarray(data, dtype=float).tobytes())
 
 
+class _KeptTextRenderer(RendererAgg):
+    """Agg that keeps the pixels of the texts it draws: a text drawn again as it was (the
+    same string, font, angle, colour, clip and place, to the pixel's fraction) is laid
+    over from them, as a :class:`Stamp` lays a legend, instead of being laid out and
+    rasterised glyph by glyph again. A live figure's tick labels, axis labels and titles
+    mostly stay where they were while its curves move, and text is most of a whole
+    redraw (chapter 10's: about 70 texts, 300 glyphs). The pixels are those the draw
+    gives, to a unit or two of the 8-bit colour; texts clipped to a path, and TeX, are
+    drawn afresh."""
+
+    KEPT = 1024
+
+    def __init__(self, width, height, dpi, kept=None):
+        super().__init__(width, height, dpi)
+        # the texts' pixels, and the transparent canvas they are drawn on: shared with
+        # the canvases a Stamp draws on for this one (kept), so a text is rasterised once
+        self._kept = kept if kept is not None else {"texts": OrderedDict(), "scratch": None}
+        self._texts = self._kept["texts"]
+
+    def sibling(self):
+        """A transparent canvas of this one's size that draws texts from the same kept
+        pixels (what a :class:`Stamp` draws on)."""
+        return _KeptTextRenderer(int(self.width), int(self.height), self.dpi, self._kept)
+
+    def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        if ismath == "TeX" or gc.get_clip_path() != (None, None):
+            return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+        clip = gc.get_clip_rectangle()
+        features = (getattr(mtext, "get_fontfeatures", lambda: None)(), getattr(mtext, "get_language", lambda: None)())
+        key = (s, float(x), float(y), float(angle), bool(ismath), tuple(prop.get_family()), prop.get_style(),
+               prop.get_variant(), prop.get_weight(), prop.get_stretch(), prop.get_size_in_points(),
+               prop.get_file(), prop.get_math_fontfamily(), tuple(gc.get_rgb()), gc.get_alpha(),
+               gc.get_forced_alpha(), gc.get_antialiased(), None if clip is None else tuple(clip.bounds),
+               str(features))
+        kept = self._texts.get(key)
+        if kept is None:
+            kept = self._texts[key] = self._rasterise(gc, x, y, s, prop, angle, ismath, mtext)
+            if len(self._texts) > self.KEPT:
+                self._texts.popitem(last=False)
+        else:
+            self._texts.move_to_end(key)
+        if kept is not None:
+            image, left, bottom = kept
+            plain = self.new_gc()
+            self.draw_image(plain, left, bottom, image)
+            plain.restore()
+
+    def _rasterise(self, gc, x, y, s, prop, angle, ismath, mtext):
+        """The text drawn alone on a transparent canvas of this one's size, cut to its
+        pixels: ``(image, left, bottom)`` for :meth:`draw_image`, or None if it covers
+        none."""
+        if self._kept["scratch"] is None:
+            self._kept["scratch"] = RendererAgg(int(self.width), int(self.height), self.dpi)
+        scratch = self._kept["scratch"]
+        scratch.clear()
+        RendererAgg.draw_text(scratch, gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+        rgba = np.asarray(scratch.buffer_rgba())
+        # Look for its pixels near (x, y) first, within its size turned any way (a tenth of
+        # the cost of the whole canvas); the whole canvas if they reach that box's edge.
+        width, height, descent = self.get_text_width_height_descent(s, prop, ismath)
+        reach = int(width + height + descent) + 4
+        box = (slice(max(int(y) - reach, 0), int(y) + reach), slice(max(int(x) - reach, 0), int(x) + reach))
+        found = _covered(rgba[box])
+        if found is None or found[0] == 0 or found[2] == 0 or found[1] == rgba[box].shape[0] \
+                or found[3] == rgba[box].shape[1]:
+            box, found = (slice(0, None), slice(0, None)), _covered(rgba)
+            if found is None:
+                return None
+        top, bottom, left, right = found
+        top, bottom = top + box[0].start, bottom + box[0].start
+        left, right = left + box[1].start, right + box[1].start
+        # the buffer's first row is the top; an image is drawn from its bottom row up
+        image = rgba[top:bottom, left:right][::-1].copy()
+        return image, left, int(self.height) - bottom
+
+
+def _covered(rgba):
+    """The rows and columns ``(top, bottom, left, right)`` (end exclusive) of an RGBA
+    array's pixels that are not transparent, or None."""
+    covered = rgba[..., 3] > 0
+    rows, cols = np.flatnonzero(covered.any(axis=1)), np.flatnonzero(covered.any(axis=0))
+    if rows.size == 0:
+        return None
+    return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
+
+
+class _KeptTextCanvas(FigureCanvasAgg):
+    """The Agg canvas of a live figure, drawing with :class:`_KeptTextRenderer`."""
+
+    def get_renderer(self):
+        width, height = self.get_width_height(physical=True)
+        key = width, height, self.figure.dpi
+        if getattr(self, "_lastKey", None) != key or not isinstance(getattr(self, "renderer", None),
+                                                                    _KeptTextRenderer):
+            self.renderer = _KeptTextRenderer(width, height, self.figure.dpi)
+            self._lastKey = key
+        return self.renderer
+
+
 class Stamp:
     """The pixels of one drawing (a legend, a text, an axis), kept: drawn once on a
     transparent canvas the size of the figure's, cut to what it covers, and then laid
     over each later frame with one image draw, until its ``key`` changes. Laying the
     kept pixels over a frame gives the frame the draw would have given (to a unit of
-    the 8-bit colour), at a fraction of the cost of drawing its text again. A drawing
-    is kept only once its key has come twice running: one that changes at every frame
-    (a text giving the slider's value) is drawn afresh, at no extra cost. Renderers
-    other than Agg draw afresh."""
+    the 8-bit colour), at a fraction of the cost of drawing its text again; the same
+    key always lays the same pixels. Renderers other than Agg draw afresh."""
 
     def __init__(self):
         self._key = None
         self._image = None
-        self._last = None                 # the key of the last frame, drawn afresh
 
     def draw(self, renderer, key, draw):
         """Lay the pixels ``draw(renderer)`` drew for ``key`` over ``renderer``'s canvas,
@@ -288,12 +403,9 @@ class Stamp:
             return
         width, height = int(renderer.width), int(renderer.height)
         key = (width, height, renderer.dpi, key)
-        if key != self._key and key != self._last:
-            self._last = key
-            draw(renderer)
-            return
         if key != self._key:
-            canvas = RendererAgg(width, height, renderer.dpi)
+            canvas = (renderer.sibling() if isinstance(renderer, _KeptTextRenderer)
+                      else RendererAgg(width, height, renderer.dpi))
             draw(canvas)
             rgba = np.asarray(canvas.buffer_rgba())
             covered = rgba[..., 3] > 0
