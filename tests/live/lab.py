@@ -387,7 +387,7 @@ _CONTROLS_JS = """(r, sel) => Array.from(r.querySelectorAll(sel)).map(el => {
 #: new element or src) is in its Output widget, ``painted`` when that image is decoded
 #: and the next frame has started; ``text`` when the readout's text has changed. ``same``
 #: says whether the new image's src equals the one before (a frame of an unchanged figure).
-ARM = """(root) => {
+ARM = """(root, [wait, timeout]) => {
     const sel = '.widget-output img, .jupyter-widgets-output-area img';
     // textContent, not innerText: innerText lays the page out, and this runs at every
     // mutation of the explorer (a couple of hundred a step), in the path to the paint
@@ -398,12 +398,22 @@ ARM = """(root) => {
     const text0 = readout();
     const lat = window.__latency = {t0: null, dom: null, painted: null, text: null, same: null,
                                     tracebacks: 0};
+    // Answered: a new frame painted, or a changed readout with no new frame ``wait`` ms
+    // later, or nothing within ``timeout`` ms. A promise the step awaits, so nothing
+    // polls the page while the kernel computes (a poll at every animation frame took
+    // the page's main thread for about 12 ms each, on the kernel's machine).
+    let answered;
+    window.__answered = new Promise(resolve => { answered = resolve; });
+    setTimeout(() => answered(), timeout);
     const start = () => { if (lat.t0 === null) lat.t0 = performance.now(); };
     for (const ev of ['keydown', 'pointerdown', 'input', 'change'])
         root.addEventListener(ev, start, {once: true, capture: true});
     const obs = new MutationObserver(() => {
         if (lat.t0 === null) return;
-        if (lat.text === null && readout() !== text0) lat.text = performance.now() - lat.t0;
+        if (lat.text === null && readout() !== text0) {
+            lat.text = performance.now() - lat.t0;
+            setTimeout(() => { if (lat.dom === null) answered(); }, wait);
+        }
         lat.tracebacks = root.querySelectorAll(
             '.jp-RenderedText[data-mime-type="application/vnd.jupyter.stderr"]').length;
         const img = root.querySelector(sel);
@@ -411,15 +421,10 @@ ARM = """(root) => {
         lat.dom = performance.now() - lat.t0;
         lat.same = img.getAttribute('src') === before;
         img.decode().catch(() => null).then(() => requestAnimationFrame(() => {
-            lat.painted = performance.now() - lat.t0; }));
+            lat.painted = performance.now() - lat.t0; answered(); }));
     });
     obs.observe(root, {subtree: true, childList: true, attributes: true, characterData: true});
 }"""
-
-_DONE = """(wait) => { const l = window.__latency; if (!l || l.t0 === null) return false;
-    if (l.painted !== null) return true;
-    return l.text !== null && l.dom === null && performance.now() - l.t0 - l.text > wait; }"""
-
 
 _DISABLED_JS = """el => { const slider = el.closest('.noUi-target');
     if (slider) return slider.hasAttribute('disabled');
@@ -490,12 +495,9 @@ def step_control(root, k, kind, state, timeout=30_000, readout_wait=3_000):
     ``text``; ``same``; ``tracebacks``) with ``action``; ``painted`` and ``text`` both
     None when nothing answered within ``timeout``."""
     page = root.page
-    root.evaluate(ARM)
+    root.evaluate(ARM, [readout_wait, timeout])
     action = _act(root, k, kind, state)
-    try:
-        page.wait_for_function(_DONE, arg=readout_wait, timeout=timeout, polling="raf")
-    except Exception:                       # nothing a student can see changed
-        pass
+    page.evaluate("() => window.__answered")          # resolved in the page (see ARM)
     lat = page.evaluate("() => window.__latency")
     lat["action"] = action
     return lat
