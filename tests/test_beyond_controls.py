@@ -1,7 +1,9 @@
 """Chapter 11's explorers: every enabled control, stepped as a student steps it, changes
 what the explorer shows (its frame or its readout), and a disabled one could not."""
 
+import numpy as np
 import pytest
+from frames import pixels
 
 import cubesat_thermal.widgets as w
 
@@ -45,7 +47,10 @@ def test_true_anomaly_is_enabled_for_the_albedo_alone():
     # Disabled because it cannot change anything: the same frame and readout.
     before = _shown(explorer)
     explorer.step(true_anomaly=nu.value + 5.0)
-    assert _shown(explorer) == before
+    # the same readout, and the same picture to a unit or two of the 8-bit colour (a text
+    # drawn afresh the first time is laid over from kept pixels the second)
+    assert _shown(explorer)[1] == before[1]
+    assert np.abs(pixels(_shown(explorer)[0]) - pixels(before[0])).max() <= 2
     explorer.step(quantity="albedo")
     assert not nu.disabled
     # Even where the face sees only night ground (F̃ = 0 at ν = 150° and 155°) a step

@@ -15,6 +15,7 @@ import ipywidgets as widgets  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from frames import pixels  # noqa: E402
 
 import cubesat_thermal.widgets as w  # noqa: E402
 
@@ -189,7 +190,10 @@ def _shows_a_figure_or_the_message(explorer):
     else:
         assert "Not a valid choice" not in explorer.message.value
         assert explorer.message.value == explorer.readout(explorer.state) + explorer.finish_note()
-        assert explorer.png[:4] == b"\x89PNG" and explorer.png == explorer.render_png()
+        assert explorer.png[:4] == b"\x89PNG"
+        # drawn again, the same picture: to a unit or two of the 8-bit colour, as the
+        # texts and legends drawn afresh the first time are laid over from kept pixels later
+        assert np.abs(pixels(explorer.png) - pixels(explorer.render_png())).max() <= 2
         data = explorer.output.outputs[-1]["data"]
         assert base64.b64decode(data["image/png"]) == explorer.png
 

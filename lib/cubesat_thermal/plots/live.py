@@ -290,9 +290,10 @@ class _KeptTextRenderer(RendererAgg):
     over from them, as a :class:`Stamp` lays a legend, instead of being laid out and
     rasterised glyph by glyph again. A live figure's tick labels, axis labels and titles
     mostly stay where they were while its curves move, and text is most of a whole
-    redraw (chapter 10's: about 70 texts, 300 glyphs). The pixels are those the draw
-    gives, to a unit or two of the 8-bit colour; texts clipped to a path, and TeX, are
-    drawn afresh."""
+    redraw (chapter 10's: about 70 texts, 300 glyphs). A text is kept the second time
+    it is drawn as it was; the first time (and a text clipped to a path, and TeX) it is
+    drawn afresh. The pixels are those the draw gives, to a unit or two of the 8-bit
+    colour."""
 
     KEPT = 1024
 
@@ -300,7 +301,7 @@ class _KeptTextRenderer(RendererAgg):
         super().__init__(width, height, dpi)
         # the texts' pixels, and the transparent canvas they are drawn on: shared with
         # the canvases a Stamp draws on for this one (kept), so a text is rasterised once
-        self._kept = kept if kept is not None else {"texts": OrderedDict(), "scratch": None}
+        self._kept = kept if kept is not None else {"texts": OrderedDict(), "seen": OrderedDict(), "scratch": None}
         self._texts = self._kept["texts"]
 
     def sibling(self):
@@ -320,6 +321,13 @@ class _KeptTextRenderer(RendererAgg):
                str(features))
         kept = self._texts.get(key)
         if kept is None:
+            # drawn afresh the first time: a text that is never drawn again as it was (the
+            # value of a moving slider) costs nothing more; kept the second time
+            if key not in self._kept["seen"]:
+                self._kept["seen"][key] = None
+                if len(self._kept["seen"]) > self.KEPT:
+                    self._kept["seen"].popitem(last=False)
+                return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
             kept = self._texts[key] = self._rasterise(gc, x, y, s, prop, angle, ismath, mtext)
             if len(self._texts) > self.KEPT:
                 self._texts.popitem(last=False)
@@ -388,12 +396,15 @@ class Stamp:
     transparent canvas the size of the figure's, cut to what it covers, and then laid
     over each later frame with one image draw, until its ``key`` changes. Laying the
     kept pixels over a frame gives the frame the draw would have given (to a unit of
-    the 8-bit colour), at a fraction of the cost of drawing its text again; the same
-    key always lays the same pixels. Renderers other than Agg draw afresh."""
+    the 8-bit colour), at a fraction of the cost of drawing its text again. A drawing
+    is kept only once its key has come twice running: one that changes at every frame
+    (a text giving the slider's value) is drawn afresh, at no extra cost. Renderers
+    other than Agg draw afresh."""
 
     def __init__(self):
         self._key = None
         self._image = None
+        self._last = None                 # the key of the last frame, drawn afresh
 
     def draw(self, renderer, key, draw):
         """Lay the pixels ``draw(renderer)`` drew for ``key`` over ``renderer``'s canvas,
@@ -403,6 +414,10 @@ class Stamp:
             return
         width, height = int(renderer.width), int(renderer.height)
         key = (width, height, renderer.dpi, key)
+        if key != self._key and key != self._last:
+            self._last = key
+            draw(renderer)
+            return
         if key != self._key:
             canvas = (renderer.sibling() if isinstance(renderer, _KeptTextRenderer)
                       else RendererAgg(width, height, renderer.dpi))
