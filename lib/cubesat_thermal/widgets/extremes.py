@@ -31,8 +31,9 @@ the paper's finish 0.6 K), the book's 0.5° grid by up to 1.6 K (at the paper's 
 β(t) over the mission (:func:`beta_angle`, ~1 ms) and
 its composition with the sweep, T_min(t) = T_min(|β(t)|) by linear interpolation on
 the grid — the composition :func:`yearly_extremes` makes — are redone on every change.
-So moving the inclination, the RAAN or the launch date costs milliseconds, and a new
-sweep that runs long (a slow machine) shows a progress bar while it runs.
+So moving the inclination, the RAAN or the launch date costs milliseconds. A new sweep
+whose first half takes 0.3 s or more (a slow machine) shows a progress bar for its second
+half.
 """
 
 import datetime as _dt
@@ -134,9 +135,10 @@ class ExtremesExplorer(Explorer):
     #: pieces took a third longer than one in two (74 against 57 ms for a new altitude).
     SWEEP_CHUNKS = 2
 
-    #: The progress bar shows only once a sweep has run this long, s: a quick sweep (a
-    #: new altitude takes about a tenth of a second) would flash it and make the page lay
-    #: itself out twice more in that step.
+    #: The progress bar shows only if the pieces before the next one have taken this
+    #: long, s (with two pieces: the first half of the sweep). A quick sweep (a new
+    #: altitude's takes about 60 ms here) would flash it and make the page lay itself out
+    #: twice more in that step.
     PROGRESS_AFTER = 0.3
 
     #: How many β sweeps (optics and altitude) to keep.
@@ -211,8 +213,9 @@ class ExtremesExplorer(Explorer):
         named as the controls name them (:data:`POWER_OPTIONS`, :data:`ENVIRONMENTS`),
         over :func:`preview_beta_grid` (ξ included), computed once and kept. Returns
         ``(sweep, reused)``; the sweep carries ``harvest``, the orbit-mean harvested
-        power at each β of its grid (W). Once it has run :data:`PROGRESS_AFTER` seconds
-        the progress bar shows, one step per piece of the grid, and hides afterwards."""
+        power at each β of its grid (W). If the pieces of the grid computed so far have
+        taken :data:`PROGRESS_AFTER` seconds or more, the progress bar shows, at the
+        pieces done, for the rest of the sweep (one step per piece), and hides afterwards."""
         radius = float(CircularOrbit(radius).radius)
         internal_power, env = POWER_OPTIONS[power][1], ENVIRONMENTS[environment]
         key = (float(eps_u), float(alpha_u), radius, power, environment)
