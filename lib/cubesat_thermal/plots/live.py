@@ -314,11 +314,9 @@ class _KeptTextRenderer(RendererAgg):
             return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
         clip = gc.get_clip_rectangle()
         features = (getattr(mtext, "get_fontfeatures", lambda: None)(), getattr(mtext, "get_language", lambda: None)())
-        key = (s, float(x), float(y), float(angle), bool(ismath), tuple(prop.get_family()), prop.get_style(),
-               prop.get_variant(), prop.get_weight(), prop.get_stretch(), prop.get_size_in_points(),
-               prop.get_file(), prop.get_math_fontfamily(), tuple(gc.get_rgb()), gc.get_alpha(),
-               gc.get_forced_alpha(), gc.get_antialiased(), None if clip is None else tuple(clip.bounds),
-               str(features))
+        key = (s, float(x), float(y), float(angle), bool(ismath), _font_key(prop), tuple(gc.get_rgb()),
+               gc.get_alpha(), gc.get_forced_alpha(), gc.get_antialiased(),
+               None if clip is None else tuple(clip.bounds), str(features))
         kept = self._texts.get(key)
         if kept is None:
             # drawn afresh the first time: a text that is never drawn again as it was (the
@@ -334,10 +332,7 @@ class _KeptTextRenderer(RendererAgg):
         else:
             self._texts.move_to_end(key)
         if kept is not None:
-            image, left, bottom = kept
-            plain = self.new_gc()
-            self.draw_image(plain, left, bottom, image)
-            plain.restore()
+            _lay(self, kept)
 
     def _rasterise(self, gc, x, y, s, prop, angle, ismath, mtext):
         """The text drawn alone on a transparent canvas of this one's size, cut to its
@@ -361,11 +356,7 @@ class _KeptTextRenderer(RendererAgg):
             if found is None:
                 return None
         top, bottom, left, right = found
-        top, bottom = top + box[0].start, bottom + box[0].start
-        left, right = left + box[1].start, right + box[1].start
-        # the buffer's first row is the top; an image is drawn from its bottom row up
-        image = rgba[top:bottom, left:right][::-1].copy()
-        return image, left, int(self.height) - bottom
+        return _cut(rgba, (top + box[0].start, bottom + box[0].start, left + box[1].start, right + box[1].start))
 
 
 def _covered(rgba):
@@ -376,6 +367,28 @@ def _covered(rgba):
     if rows.size == 0:
         return None
     return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
+
+
+def _cut(rgba, found):
+    """The pixels of a canvas's ``rgba`` buffer within ``found`` (:func:`_covered`), as
+    ``(image, left, bottom)`` for :func:`_lay`. The buffer's first row is the top; an
+    image is drawn from its bottom row up."""
+    top, bottom, left, right = found
+    return rgba[top:bottom, left:right][::-1].copy(), left, rgba.shape[0] - bottom
+
+
+def _lay(renderer, picture):
+    """Lay ``picture`` (:func:`_cut`) over ``renderer``'s canvas: one image draw."""
+    image, left, bottom = picture
+    gc = renderer.new_gc()
+    renderer.draw_image(gc, left, bottom, image)
+    gc.restore()
+
+
+def _font_key(prop):
+    """A font's properties (a FontProperties), as a hashable tuple."""
+    return (tuple(prop.get_family()), prop.get_style(), prop.get_variant(), prop.get_weight(), prop.get_stretch(),
+            prop.get_size_in_points(), prop.get_file(), prop.get_math_fontfamily())
 
 
 class _KeptTextCanvas(FigureCanvasAgg):
@@ -397,9 +410,9 @@ class Stamp:
     over each later frame with one image draw, until its ``key`` changes. Laying the
     kept pixels over a frame gives the frame the draw would have given (to a unit of
     the 8-bit colour), at a fraction of the cost of drawing its text again. A drawing
-    is kept only once its key has come twice running: one that changes at every frame
-    (a text giving the slider's value) is drawn afresh, at no extra cost. Renderers
-    other than Agg draw afresh."""
+    is kept only the second time its key comes (for a stamp that follows one artist,
+    twice running): one that changes at every frame (a text giving the slider's value)
+    is drawn afresh, at no extra cost. Renderers other than Agg draw afresh."""
 
     def __init__(self):
         self._key = None
@@ -423,18 +436,11 @@ class Stamp:
                       else RendererAgg(width, height, renderer.dpi))
             draw(canvas)
             rgba = np.asarray(canvas.buffer_rgba())
-            covered = rgba[..., 3] > 0
-            rows, cols = np.flatnonzero(covered.any(axis=1)), np.flatnonzero(covered.any(axis=0))
-            # the buffer's first row is the top; an image is drawn from its bottom row up
-            self._image = None if rows.size == 0 else (
-                rgba[rows[-1]:rows[0] - 1 if rows[0] else None:-1, cols[0]:cols[-1] + 1].copy(), int(cols[0]),
-                height - int(rows[-1]) - 1)
+            found = _covered(rgba)
+            self._image = None if found is None else _cut(rgba, found)
             self._key = key
         if self._image is not None:
-            image, x, y = self._image
-            gc = renderer.new_gc()
-            renderer.draw_image(gc, x, y, image)
-            gc.restore()
+            _lay(renderer, self._image)
 
 
 def _stamp_key(artist):
@@ -464,7 +470,7 @@ def _stamp_key(artist):
             if part.get_bbox_patch() is not None:
                 return None
             key.append(common + (part.get_text(), part.get_position(), str(part.get_color()),
-                                 hash(part.get_fontproperties()), part.get_rotation(), part.get_ha(),
+                                 _font_key(part.get_fontproperties()), part.get_rotation(), part.get_ha(),
                                  part.get_va(), part.get_linespacing()))
         elif isinstance(part, (Line2D, Patch, Collection)):
             key.append(common + _fingerprint(part)[1:] + _style(part))
