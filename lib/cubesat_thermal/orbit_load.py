@@ -477,8 +477,8 @@ def _body_key(spacecraft):
     return spacecraft.areas.tobytes(), spacecraft.normals.tobytes()
 
 
-def _unit_key(body, orientation, radius, beta, albedo_samples):
-    return (*body, radius, beta, albedo_samples, orientation.key)
+def _unit_key(body, orientation_key, radius, beta, albedo_samples):
+    return (*body, radius, beta, albedo_samples, orientation_key)
 
 
 def _build_unit_geometries(spacecraft, body, orientation, radius, betas, albedo_samples):
@@ -487,7 +487,8 @@ def _build_unit_geometries(spacecraft, body, orientation, radius, betas, albedo_
     every missing (β, ν) at once. ``body`` is :func:`_body_key` of ``spacecraft``."""
     orientation_key = orientation.key
     missing = list(dict.fromkeys(b for b in betas
-                                 if (*body, radius, b, albedo_samples, orientation_key) not in _UNIT_GEOMETRIES))
+                                 if _unit_key(body, orientation_key, radius, b, albedo_samples)
+                                 not in _UNIT_GEOMETRIES))
     if len(missing) < 2:
         return
     at = _sampled_anomalies(orientation, albedo_samples)
@@ -495,7 +496,7 @@ def _build_unit_geometries(spacecraft, body, orientation, radius, betas, albedo_
     for beta, sampled in zip(missing, factors, strict=True):
         unit = _geometry(spacecraft.areas.copy(), spacecraft.normals.copy(), orientation, radius, beta,
                          albedo_samples, UNIT_SKY, sampled)
-        _keep(_UNIT_GEOMETRIES, _unit_key(body, orientation, radius, beta, albedo_samples), _read_only(unit))
+        _keep(_UNIT_GEOMETRIES, _unit_key(body, orientation_key, radius, beta, albedo_samples), _read_only(unit))
 
 
 def _kept_geometry(spacecraft, body, orientation, radius, beta, albedo_samples, scales):
@@ -503,7 +504,7 @@ def _kept_geometry(spacecraft, body, orientation, radius, beta, albedo_samples, 
     intensities ``scales`` (I_s, the albedo at β, I_E) scale the kept unit-sky geometry
     of the same faces, orbit and attitude. ``body`` is :func:`_body_key` of
     ``spacecraft``."""
-    shape = _unit_key(body, orientation, radius, beta, albedo_samples)
+    shape = _unit_key(body, orientation.key, radius, beta, albedo_samples)
     key = shape + scales
     kept = _GEOMETRIES.get(key)
     if kept is not None:
